@@ -40,6 +40,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     after the command (``args.ends_process``), as with ``gustreport`` and
     ``python -m gustreport``."""
     ends_process = argv is None
+    if ends_process:
+        from gustreport.commands.startup import defer_unused_imports
+
+        defer_unused_imports()
     argv = sys.argv[1:] if argv is None else list(argv)
     # The typed subcommand alone (its help and errors are the same); anything else, such
     # as --help, --version or an unknown command, gets the whole parser.
