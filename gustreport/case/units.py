@@ -16,7 +16,10 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    import pint
 
 
 @contextlib.contextmanager
@@ -34,12 +37,16 @@ def _hidden(name: str) -> Iterator[None]:
             del sys.modules[name]
 
 
-# pint supports dask arrays as magnitudes and imports dask whenever it is installed
-# (0.07 s, with the batch's Dask extra); gustreport gives pint plain floats only.
-with _hidden("dask"):
-    import pint
+def _pint() -> Any:
+    """pint, imported when a unit text first needs it (0.15 s; see :data:`SI_FACTORS`).
 
-import platformdirs  # noqa: E402  (pint's own dependency: where its cache goes)
+    pint supports dask arrays as magnitudes and imports dask whenever it is installed
+    (0.07 s, with the batch's Dask extra); gustreport gives pint plain floats only."""
+    if "pint" not in sys.modules:
+        with _hidden("dask"):
+            import pint  # noqa: F401
+    return sys.modules["pint"]
+
 
 _QUANTITY_TEXT = re.compile(
     r"^\s*(?P<num>[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)\s*(?P<unit>[A-Za-z].*?)\s*$"
@@ -51,11 +58,13 @@ _UNIT_NAME = re.compile(r"[A-Za-z_]+")
 parentheses and only small integer powers, so no unit text can make pint work hard."""
 MAX_QUANTITY_CHARS = 64
 
-_PINT_FAILURES = (
-    pint.errors.PintError, AttributeError, KeyError, SyntaxError, TypeError, ValueError,
-    ArithmeticError,
-)  # fmt: skip
-"""What pint raises on unit texts it cannot use (some of them outside its own types)."""
+
+def _pint_failures() -> tuple[type[BaseException], ...]:
+    """What pint raises on unit texts it cannot use (some of them outside its own types)."""
+    return (
+        _pint().errors.PintError, AttributeError, KeyError, SyntaxError, TypeError,
+        ValueError, ArithmeticError,
+    )  # fmt: skip
 
 
 def pint_cache_folder() -> Path:
@@ -66,6 +75,9 @@ def pint_cache_folder() -> Path:
     files it includes, so one folder shared by two installations (two virtual
     environments) fails in the second once the first is gone (pint's own default
     ``:auto:`` does that); one folder per installation cannot."""
+    import platformdirs  # pint's own dependency
+
+    pint = _pint()
     installed = str(Path(pint.__file__).resolve().parent)
     digest = hashlib.sha256(installed.encode()).hexdigest()[:16]
     base = platformdirs.user_cache_path("gustreport", appauthor=False)
@@ -81,6 +93,7 @@ def unit_registry() -> pint.UnitRegistry:
     0.02 s. The cache is only a speed-up: where it cannot be written, or a file in it is
     damaged (pint writes it in place, so two first runs at once can leave it
     half-written), the registry is built from the definitions as before."""
+    pint = _pint()
     try:
         return pint.UnitRegistry(cache_folder=pint_cache_folder())
     except Exception:  # any failure of the cache, never of the definitions
@@ -91,7 +104,7 @@ def _dimensionless(ureg: pint.UnitRegistry, name: str) -> bool:
     """True for a unit name without dimension (``deg``, ``percent``, ``dimensionless``)."""
     try:
         return not ureg.get_dimensionality(name)
-    except _PINT_FAILURES:  # 'dimensionless' itself has no entry
+    except _pint_failures():  # 'dimensionless' itself has no entry
         return True
 
 
@@ -116,6 +129,37 @@ DENSITY = Dimension(
 )
 
 
+SI_FACTORS: dict[tuple[str, str], float] = {
+    ("length", "m"): 1.0,
+    ("length", "ft"): 0.30479999999999996,
+    ("length", "in"): 0.0254,
+    ("length", "km"): 1000.0,
+    ("area", "m^2"): 1.0,
+    ("area", "ft^2"): 0.09290303999999999,
+    ("speed", "m/s"): 1.0,
+    ("speed", "kt"): 0.5144444444444445,
+    ("speed", "ft/s"): 0.30479999999999996,
+    ("speed", "km/h"): 0.2777777777777778,
+    ("speed", "mph"): 0.44704,
+    ("mass", "kg"): 1.0,
+    ("mass", "lb"): 0.4535923700000001,
+    ("mass", "slug"): 14.59390293720637,
+    ("force", "N"): 1.0,
+    ("force", "kN"): 1000.0,
+    ("force", "lbf"): 4.4482216152605005,
+    ("moment of inertia", "kg*m^2"): 1.0,
+    ("moment of inertia", "slug*ft^2"): 1.3558179483314006,
+    ("density", "kg/m^3"): 1.0,
+    ("density", "slug/ft^3"): 515.3788183931964,
+}
+"""pint's factors to SI of the unit texts case files use most, by dimension name and
+unit text as written: a case written in them is read without importing pint (0.15 s of
+every run). Each is the float pint's own conversion multiplies by (pint converts a
+multiplicative unit as number × factor), so the value is pint's to the last bit;
+``tests/case/test_units.py`` checks every one against the installed pint. Any other
+text goes to pint."""
+
+
 def parse_quantity(value: Any, dim: Dimension) -> float:
     """Parse ``'244 m/s'`` into SI; a bare number or a wrong dimension is a ValueError."""
     if isinstance(value, bool) or not isinstance(value, (str, int, float)):
@@ -131,38 +175,50 @@ def parse_quantity(value: Any, dim: Dimension) -> float:
         raise ValueError(
             f"not a number followed by a unit; expected a {dim.name}, e.g. {dim.example}"
         )
+    factor = SI_FACTORS.get((dim.name, m["unit"]))
+    if factor is not None:
+        si = float(m["num"]) * factor
+        if not math.isfinite(si):
+            raise ValueError(f"not a finite {dim.name}")
+        return si
+    return pint_quantity(m["num"], m["unit"], dim)
+
+
+def pint_quantity(number: str, unit: str, dim: Dimension) -> float:
+    """``number`` (the text of a float) in ``unit`` as SI by pint, dimension-checked; a
+    ValueError naming what is wrong otherwise."""
     ureg = unit_registry()
     try:
-        units = ureg.parse_units(m["unit"])
-    except _PINT_FAILURES:
+        units = ureg.parse_units(unit)
+    except _pint_failures():
         raise ValueError(
-            f"unknown unit {m['unit']!r}; expected a {dim.name}, e.g. {dim.example}"
+            f"unknown unit {unit!r}; expected a {dim.name}, e.g. {dim.example}"
         ) from None
-    scaling = [u for u in _UNIT_NAME.findall(m["unit"]) if _dimensionless(ureg, u)]
+    scaling = [u for u in _UNIT_NAME.findall(unit) if _dimensionless(ureg, u)]
     if scaling:
         # 'm/s/deg' or '2.6 m*percent' would rescale the value silently
         what = (
-            "is dimensionless" if scaling == [m["unit"]]
+            "is dimensionless" if scaling == [unit]
             else f"contains the dimensionless {', '.join(scaling)}"
         )  # fmt: skip
-        raise ValueError(f"unit {m['unit']!r} {what}; expected a {dim.name}, e.g. {dim.example}")
+        raise ValueError(f"unit {unit!r} {what}; expected a {dim.name}, e.g. {dim.example}")
     try:
-        quantity = ureg.Quantity(float(m["num"]), units)
+        quantity = ureg.Quantity(float(number), units)
         dimensionality = quantity.dimensionality
-    except _PINT_FAILURES:
+    except _pint_failures():
         # logarithmic units (dB, dBW, Np) have no dimensionality pint can multiply
         raise ValueError(
-            f"unit {m['unit']!r} is not a plain (multiplicative) unit; expected a "
+            f"unit {unit!r} is not a plain (multiplicative) unit; expected a "
             f"{dim.name}, e.g. {dim.example}"
         ) from None
     if dimensionality != ureg.get_dimensionality(dim.pint_dim):
         raise ValueError(
-            f"unit {m['unit']!r} is a {dimensionality}, not a {dim.name}; e.g. {dim.example}"
+            f"unit {unit!r} is a {dimensionality}, not a {dim.name}; e.g. {dim.example}"
         )
     try:
         si = float(quantity.to(dim.si_unit).magnitude)
-    except _PINT_FAILURES:
-        raise ValueError(f"unit {m['unit']!r} cannot be converted to {dim.si_unit}") from None
+    except _pint_failures():
+        raise ValueError(f"unit {unit!r} cannot be converted to {dim.si_unit}") from None
     if not math.isfinite(si):
         raise ValueError(f"not a finite {dim.name}")
     return si

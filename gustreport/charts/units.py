@@ -86,9 +86,35 @@ KINDS: dict[str, Kind] = {
 factors [g], frequencies [rad/s] and rates [1/s] are the same in both systems."""
 
 
+US_FACTORS: dict[str, float] = {
+    "length": 3.2808398950131235,
+    "area": 10.763910416709724,
+    "mass": 2.2046226218487757,
+    "force": 0.22480894309971053,
+    "weight": 0.22480894309971053,
+    "inertia": 0.7375621492772655,
+    "density": 0.0019403203319797151,
+    "pressure": 0.02088543423315013,
+    "airspeed": 1.9438444924406049,
+    "gust_velocity": 3.2808398950131235,
+    "acceleration": 3.2808398950131235,
+    "per_length": 0.30479999999999996,
+    "per_length_time": 0.30479999999999996,
+    "load_factor_per_gust": 0.30479999999999996,
+    "force_per_gust": 0.06852176585679173,
+    "load_factor_gain_squared": 0.09290303999999999,
+    "force_gain_squared": 0.0046952323961329916,
+}
+"""pint's value of one SI unit of each kind in its US unit, as floats: a report in US
+units is written without importing pint (0.15 s). ``tests/charts/test_units.py``
+checks each against the installed pint; a kind missing here is asked of pint."""
+
+
 @cache
 def us_factor(kind: str) -> float:
-    """The US value of one SI unit of ``kind`` (pint)."""
+    """The US value of one SI unit of ``kind`` (pint's, :data:`US_FACTORS`)."""
+    if kind in US_FACTORS:
+        return US_FACTORS[kind]
     k = KINDS[kind]
     return float(unit_registry().Quantity(1.0, k.si_pint).to(k.us_pint).magnitude)
 

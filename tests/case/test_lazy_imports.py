@@ -36,3 +36,23 @@ def test_an_altitude_from_a_density_still_uses_ambiances_newton_iteration():
         "print('scipy.optimize' in sys.modules, round(h, 1), round(isa_density(h), 6))\n"
     )
     assert out == "True 5792.9 0.675"
+
+
+def test_a_case_in_the_usual_unit_texts_is_read_without_pint():
+    out = _python(
+        "import sys\n"
+        "from gustreport import analyze, load_case\n"
+        f"r = analyze(load_case({str(CASES / 'utility-single-us.yaml')!r}))\n"
+        f"r = analyze(load_case({str(CASES / 'paper-sample.yaml')!r}))\n"
+        "print('pint' in sys.modules, round(r.longitudinal.A_bar_g_per_mps, 5))\n"
+    )
+    assert out == "False 0.0808"
+
+
+def test_a_unit_text_outside_the_table_is_read_by_pint():
+    out = _python(
+        "import sys\n"
+        "from gustreport.case.units import LENGTH, parse_quantity\n"
+        "print(parse_quantity('36 inch', LENGTH), 'pint' in sys.modules)\n"
+    )
+    assert out == "0.9144 True"

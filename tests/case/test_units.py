@@ -140,3 +140,36 @@ def test_units_pint_cannot_use_are_input_errors(text, fragment, tmp_path, run_cl
     assert status == 2, stderr
     assert "aircraft.mass" in stderr and fragment in stderr, stderr
     assert "Traceback" not in stderr
+
+
+# The unit texts read without pint (units.SI_FACTORS): the same floats pint gives, and
+# the units' exact definitions (NIST SP 811: ft 0.3048 m, lb 0.45359237 kg, lbf = lb·g0,
+# slug = lbf·s²/ft, kt 1852 m/h, in 0.0254 m, mph 0.44704 m/s).
+EXACT_SI = {
+    "m": 1.0, "ft": FT, "in": 0.0254, "km": 1000.0, "m^2": 1.0, "ft^2": FT**2,
+    "m/s": 1.0, "kt": KT, "ft/s": FT, "km/h": 1 / 3.6, "mph": 0.44704, "kg": 1.0,
+    "lb": 0.45359237, "slug": 0.45359237 * 9.80665 / FT, "N": 1.0, "kN": 1000.0,
+    "lbf": 0.45359237 * 9.80665, "kg*m^2": 1.0, "slug*ft^2": 0.45359237 * 9.80665 * FT,
+    "kg/m^3": 1.0, "slug/ft^3": 0.45359237 * 9.80665 / FT**4,
+}  # fmt: skip
+
+
+def test_every_unit_read_without_pint_gives_pints_value_to_the_last_bit():
+    from gustreport.case import units
+
+    dims = {d.name: d for d in (units.LENGTH, units.AREA, units.SPEED, units.MASS,
+                                units.FORCE, units.INERTIA, units.DENSITY)}  # fmt: skip
+    numbers = ["1", "2.6", "-0.75", "1500", "7880.125", "3.3e-4", "1e5", "123456.789"]
+    for (dim_name, unit), factor in units.SI_FACTORS.items():
+        assert factor == pytest.approx(EXACT_SI[unit], rel=1e-15), unit
+        for number in numbers:
+            fast = units.parse_quantity(f"{number} {unit}", dims[dim_name])
+            assert fast == units.pint_quantity(number, unit, dims[dim_name]), (number, unit)
+
+
+def test_a_unit_of_the_wrong_dimension_is_refused_although_it_is_read_without_pint():
+    from gustreport.case import units
+
+    with pytest.raises(ValueError, match="is a \\[length\\]"):
+        units.parse_quantity("2.6 m", units.SPEED)
+    assert units.parse_quantity("2.6 m", units.LENGTH) == 2.6

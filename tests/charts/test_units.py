@@ -73,3 +73,14 @@ def test_unknown_mode_is_refused():
 def test_missing_values_are_a_dash():
     assert Presentation("US").number("force", None) == "—"
     assert Presentation("both").quantity("force", None) == "—"
+
+
+def test_the_us_factors_written_out_are_pints_to_the_last_bit():
+    """US_FACTORS spare a US report pint's import; they are the floats pint computes."""
+    from gustreport.case.units import unit_registry
+    from gustreport.charts.units import US_FACTORS
+
+    assert set(US_FACTORS) == set(KINDS)
+    for kind, factor in US_FACTORS.items():
+        k = KINDS[kind]
+        assert factor == unit_registry().Quantity(1.0, k.si_pint).to(k.us_pint).magnitude, kind
