@@ -23,6 +23,7 @@ from xml.sax.saxutils import escape
 
 from gustreport.case import Case
 from gustreport.errors import CaseError
+from gustreport.render import svg_text
 from gustreport.render.document import templates_folder
 
 PDF_VARIANT = "pdf/a-3a"
@@ -116,6 +117,7 @@ def render_archival_pdf(
     written to the XMP metadata as ``xmpMM:VersionID``.
     """
     weasyprint = weasyprint_module()
+    svg_text.install(weasyprint)  # the charts' labels shaped as whole strings
 
     fetcher = make_url_fetcher()
     naive = when.astimezone(dt.UTC).replace(tzinfo=None)
