@@ -8,7 +8,9 @@ dependencies: it runs on the same interpreter and libraries as this checkout, so
 gustreport's own code differs). Each version runs its own copy of the case file (the
 release does not know the newer case keys). Runs alternate release/new, so that a
 change in the machine's load affects both alike; one warm-up run of each is discarded
-(it fills pint's cache folder and the page cache).
+(it fills pint's cache folder and the page cache). Besides the median, the fastest run
+of each is shown: another load on the machine only ever adds time, so on a shared
+machine the minimum is the steadier figure.
 
     .venv/bin/python benchmarks/report.py [--runs 5] [--release 366c550] [--case CASE]
 """
@@ -96,15 +98,17 @@ def main() -> None:
 
     print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
           f"load average {os.getloadavg()[0]:.1f}; Python {platform.python_version()}")  # fmt: skip
-    print(f"case {args.case}; release {args.release}; median of {args.runs} cold runs each")
+    print(f"case {args.case}; release {args.release}; {args.runs} cold runs each")
     print("(wall: elapsed time; CPU: user + system time of the process, which another load")
-    print(" on the machine disturbs less)")
-    print(f"{'':12s} {'':5s} {'release':>9s} {'new':>9s} {'new/release':>12s}")
+    print(" on the machine disturbs less; median and fastest run)")
+    print(f"{'':12s} {'':5s} {'':6s} {'release':>9s} {'new':>9s} {'new/release':>12s}")
     for mode in modes:
         for i, kind in enumerate(("wall", "CPU")):
-            release = statistics.median(t[i] for t in times[(mode, "release")])
-            new = statistics.median(t[i] for t in times[(mode, "new")])
-            print(f"{mode:12s} {kind:5s} {release:8.2f}s {new:8.2f}s {new / release:11.0%}")
+            for label, pick in (("median", statistics.median), ("min", min)):
+                release = pick(t[i] for t in times[(mode, "release")])
+                new = pick(t[i] for t in times[(mode, "new")])
+                print(f"{mode:12s} {kind:5s} {label:6s} {release:8.2f}s {new:8.2f}s "
+                      f"{new / release:11.0%}")  # fmt: skip
 
 
 if __name__ == "__main__":

@@ -12,9 +12,12 @@ tagged, every image a Figure with alternative text, the document language set
 from __future__ import annotations
 
 import base64
+import contextlib
 import datetime as dt
 import hashlib
+import importlib
 import sys
+from collections.abc import Iterator
 from pathlib import Path
 from types import ModuleType
 from typing import Any
@@ -39,6 +42,9 @@ def weasyprint_module() -> ModuleType:
     second in all) only to find nothing, since the soname that follows loads directly.
     During the import those look-ups answer "not found"; should the import then fail (a
     system where only the look-up finds a library), it is repeated with them.
+
+    WeasyPrint also imports fontTools' subsetter (a tenth of a second), which it uses only
+    where HarfBuzz cannot subset a font; it is imported when WeasyPrint first uses it.
     """
     if "weasyprint" in sys.modules:
         return sys.modules["weasyprint"]
@@ -47,7 +53,8 @@ def weasyprint_module() -> ModuleType:
     look_up = ctypes.util.find_library
     ctypes.util.find_library = lambda name: None
     try:
-        import weasyprint
+        with _imported_on_first_use("fontTools.subset"):
+            import weasyprint
     except OSError:
         ctypes.util.find_library = look_up
         for name in [m for m in sys.modules if m.split(".")[0] == "weasyprint"]:
@@ -56,6 +63,34 @@ def weasyprint_module() -> ModuleType:
     finally:
         ctypes.util.find_library = look_up
     return weasyprint
+
+
+class _ImportedOnFirstUse(ModuleType):
+    """Stands in for a module until one of its attributes is used."""
+
+    def __getattr__(self, attr: str) -> Any:
+        return getattr(importlib.import_module(self.__name__), attr)
+
+
+@contextlib.contextmanager
+def _imported_on_first_use(name: str) -> Iterator[None]:
+    """While the block imports, ``import name`` gives a stand-in that imports the real
+    module when one of its attributes is first used; afterwards ``name`` imports as ever
+    (whoever holds the stand-in keeps it)."""
+    if name in sys.modules:
+        yield
+        return
+    stand_in = _ImportedOnFirstUse(name)
+    sys.modules[name] = stand_in
+    parent, _, child = name.rpartition(".")
+    try:
+        yield
+    finally:
+        if sys.modules.get(name) is stand_in:
+            del sys.modules[name]
+        package = sys.modules.get(parent)
+        if package is not None and package.__dict__.get(child) is stand_in:
+            delattr(package, child)
 
 
 class RefusedURLError(RuntimeError):

@@ -40,3 +40,22 @@ def test_a_plain_import_would_spawn_the_look_ups():
         [sys.executable, "-c", plain], check=True, capture_output=True, text=True
     ).stdout.strip()
     assert int(out.split()[0]) > 0
+
+
+def test_fonttools_subsetter_is_imported_when_weasyprint_first_uses_it():
+    """WeasyPrint subsets with HarfBuzz; fontTools' subsetter (its fall-back) is loaded
+    only when used, and then it is the real one."""
+    code = (
+        "import sys\n"
+        "from gustreport.render.pdf import weasyprint_module\n"
+        "weasyprint_module()\n"
+        "import weasyprint.pdf.fonts as fonts\n"
+        "before = 'fontTools.subset' in sys.modules\n"
+        "options = fonts.subset.Options(hinting=False)\n"
+        "import fontTools.subset\n"
+        "print(before, type(options) is fontTools.subset.Options, options.hinting)\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], check=True, capture_output=True, text=True
+    ).stdout.strip()
+    assert out == "False True False"
