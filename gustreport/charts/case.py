@@ -211,9 +211,10 @@ def n0_beta_max_figure(results: Results, units: Presentation = SI) -> Figure:
 # The case's operating points on the regenerated Figs. 1-3
 # --------------------------------------------------------------------------------------
 
-OPERATING_POINT_SK0 = 80
-"""Points per curve of the operating-point chart: smooth over three decades at print
-size (the curves are smooth in log-log)."""
+OPERATING_POINT_SK0 = 40
+"""Points per curve of the operating-point chart (42 curves): smooth over three decades
+at print size, the curves being smooth in log-log (drawn at 200 dpi, no grey level
+differs by more than 25 of 255 from 80 points); every point costs the PDF renderer too."""
 
 PLANE_STYLES = {"longitudinal": ("-", "o"), "lateral": ("--", "s")}
 
