@@ -15,7 +15,7 @@ rest, and every character of a chart costs the PDF renderer a layout of its own.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Collection
+from collections.abc import Callable
 
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
@@ -337,16 +337,11 @@ REPORT_FIGURES: tuple[tuple[str, Callable[..., Figure]], ...] = (
 """The report's figures, in the order they appear; each ``make(results, units)``."""
 
 
-def report_figures(
-    results: Results, units: Presentation = SI, only: Collection[str] | None = None
-) -> dict[str, str]:
-    """``{name: svg text}`` of every figure of the report (or of those named in
-    ``only``), in order, in ``units``."""
+def report_figures(results: Results, units: Presentation = SI) -> dict[str, str]:
+    """``{name: svg text}`` of every figure of the report, in order, in ``units``."""
     out = {}
     with chart_style():  # one style context for all figures
         for name, make in REPORT_FIGURES:
-            if only is not None and name not in only:
-                continue
             fig = make(results, units)
             out[name] = figure_svg(fig, f"fig-{name.replace('_', '-')}", standalone=False)
     return out

@@ -62,14 +62,9 @@ def cmd_run(args: argparse.Namespace) -> int:
     # One case: the collector stays paused to the end, imports included. When the
     # process ends with it, the case's objects are frozen before the collector resumes:
     # collecting them would only free memory the operating system takes back.
-    ends_process = getattr(args, "ends_process", False)
-    if ends_process:  # its report's charts drawn on a second core meanwhile
-        from gustreport.render import beside
-
-        beside.allow()
     with paused_collection():
         status = _run(args)
-        if ends_process:
+        if getattr(args, "ends_process", False):
             gc.freeze()
     return status
 

@@ -24,7 +24,7 @@ from typing import Any
 from gustreport.analysis.notices import CHART_BOX
 from gustreport.analysis.results import Results
 from gustreport.case import Case
-from gustreport.charts.case import REPORT_FIGURES, report_figures
+from gustreport.charts.case import report_figures
 from gustreport.charts.units import Presentation, fmt
 from gustreport.core.constants import G0, RHO0
 from gustreport.output.folder import (
@@ -35,7 +35,7 @@ from gustreport.output.folder import (
     Verification,
 )
 from gustreport.output.serialize import results_yaml
-from gustreport.render import beside, summary
+from gustreport.render import summary
 from gustreport.render.document import (
     DRAFT,
     chart,
@@ -456,17 +456,10 @@ def _metadata(case: Case, results: Results, document: dict) -> dict:
     return {"title": title, "authors": authors, "keywords": keywords}
 
 
-FIGURES_BESIDE = ("operating_point", "spectra", "design_values")
-"""The charts drawn beside the main process (about 60 % of the drawing; the main
-process imports WeasyPrint and draws the others meanwhile)."""
-
-
-def _figures(
-    case: Case, results: Results, units: Presentation, drawn: dict[str, str]
-) -> dict[str, dict]:
+def _figures(case: Case, results: Results, units: Presentation) -> dict[str, dict]:
     texts = figure_texts(case, results, units)
     figures = {}
-    for n, (name, svg) in enumerate(drawn.items(), start=1):
+    for n, (name, svg) in enumerate(report_figures(results, units).items(), start=1):
         text = texts[name]
         figures[name] = chart(svg, name, n, text.caption, text.alt)
     return figures
@@ -494,31 +487,14 @@ def _envelope(case: Case, units: Presentation, first_figure: int) -> dict | None
 def report_context(
     case: Case, results: Results, verification: Verification | None, when: dt.datetime
 ) -> dict:
-    """Everything the template shows, as plain values (case text stays plain text).
-
-    The charts are drawn beside the rest (:mod:`gustreport.render.beside`) where the
-    program allows it; the page head imports WeasyPrint meanwhile."""
+    """Everything the template shows, as plain values (case text stays plain text)."""
     units = Presentation(case.report.units)
-    drawing = beside.start(lambda: report_figures(results, units, only=FIGURES_BESIDE))
-    try:
-        return _context(case, results, verification, when, units, drawing)
-    finally:
-        drawing.close()
-
-
-def _context(
-    case: Case,
-    results: Results,
-    verification: Verification | None,
-    when: dt.datetime,
-    units: Presentation,
-    drawing: beside.Beside[dict[str, str]],
-) -> dict:
     shown = _verification(verification)
     sections = [
         {"id": f"sec-{sid}", "key": sid, "number": i + 1, "title": title}
         for i, (sid, title) in enumerate(shown_sections(case, results, shown))
     ]
+    figures = _figures(case, results, units)
     document = document_control(case, when)
     meta = _metadata(case, results, document)
     found = summary.criteria(case, results)
@@ -532,9 +508,6 @@ def _context(
         when,
         authors=meta["authors"],
     )
-    here = [name for name, _ in REPORT_FIGURES if name not in FIGURES_BESIDE]
-    drawn = {**report_figures(results, units, only=here), **drawing.result()}
-    figures = _figures(case, results, units, {n: drawn[n] for n, _ in REPORT_FIGURES})
     return {
         **head,
         "case": case,

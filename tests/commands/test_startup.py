@@ -35,25 +35,3 @@ def test_a_run_leaves_numpys_unused_submodules_unloaded_and_they_load_when_used(
     assert done.stdout.splitlines()[-1] == "0 True [] ('', 2.5) True"
     assert done.stderr == ""  # no warning about the 3D projection
     assert (tmp_path / "paper-sample" / "results.yaml").is_file()
-
-
-def test_a_report_drawn_on_two_cores_is_byte_for_byte_the_one_drawn_on_one(tmp_path, monkeypatch):
-    """``gustreport run`` of one case draws charts beside the main process; the files
-    are those of a run in this process (no child), with the same SOURCE_DATE_EPOCH."""
-    import os
-
-    from gustreport.commands.cli import main
-
-    monkeypatch.setenv("SOURCE_DATE_EPOCH", "1765000000")
-    case = str(CASES / "paper-sample.yaml")
-    assert main(["run", case, "--quiet", "--out", str(tmp_path / "one")]) == 0
-    done = subprocess.run(
-        [sys.executable, "-m", "gustreport", "run", case, "--quiet",
-         "--out", str(tmp_path / "two")],
-        capture_output=True, text=True, env={**os.environ},
-    )  # fmt: skip
-    assert done.returncode == 0, done.stderr
-    for name in ("report.pdf", "report.html", "results.yaml"):
-        one = (tmp_path / "one" / "paper-sample" / name).read_bytes()
-        two = (tmp_path / "two" / "paper-sample" / name).read_bytes()
-        assert one == two, name
