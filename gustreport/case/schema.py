@@ -174,7 +174,10 @@ Negative = Annotated[float, BeforeValidator(_negative)]
 
 
 class _Strict(BaseModel):
+    # Each model's validator is built when first used (the file's top model builds the
+    # nested ones into its own), not once more for every nested model at import.
     model_config = ConfigDict(
+        defer_build=True,
         extra="forbid",
         frozen=True,
         strict=True,
