@@ -87,11 +87,13 @@ def warm_up() -> None:
 def run_one(path: str, out_dir: str, pdf: bool, strict: bool = False) -> CaseOutcome:
     """Run one case file end to end; never raises (the outcome says what happened).
     With ``strict`` a case with warnings is invalid and nothing of it is written."""
+    case = None
     try:
         case = load_case(path)
         run = run_case(case, out_dir, pdf=pdf, strict=strict)
     except CaseError as exc:
-        return CaseOutcome(path, "invalid", message=str(exc))
+        # a case refused after it was read (--strict, an unstable mode) keeps its id
+        return CaseOutcome(path, "invalid", case.id if case is not None else None, message=str(exc))
     except Exception:  # an internal error: keep the traceback for the bug report
         return CaseOutcome(path, "error", message=traceback.format_exc())
     return CaseOutcome(

@@ -135,6 +135,7 @@ def test_strict_in_a_batch_refuses_only_the_cases_with_warnings(tmp_path, run_cl
     rows = {r["case_file"]: r for r in csv.DictReader((out / "summary.csv").open())}
     assert rows[str(bad)]["status"] == "invalid" and rows[str(good)]["status"] == "ok"
     assert rows[str(bad)]["message"].count("\n  warning: ") == 4
+    assert rows[str(bad)]["id"] == "questionable"  # read before it was refused: named
 
 
 def test_strict_refuses_an_up_to_date_case_with_warnings(tmp_path, run_cli):
