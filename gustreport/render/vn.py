@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from gustreport.analysis.results import Results
+from gustreport.analysis.results import FlightEnvelopeResults, LoadFactorResults, Results
 from gustreport.charts.units import SI, Presentation
 from gustreport.charts.vn import vn_figures
 from gustreport.render.document import fmt
@@ -34,99 +34,133 @@ def vn_view(
     if fe is None:
         return None
     register_figures(figures, vn_figures(fe, units))
-    lf = fe.load_factors
     return {
         "category": fe.category or "not given",
         "basis": fe.discrete_basis,
         "citation": fe.citation,
-        "weight": [
-            ("mass (the case's)", units.number("mass", fe.mass_kg, 6), units.label("mass")),
-            (
-                "wing loading W/S",
-                units.number("pressure", fe.wing_loading_pa, 6),
-                units.label("pressure"),
-            ),
-            (
-                f"W of 23.337 / 25.337 ({fe.limit_weight_source})",
-                units.number("force", fe.limit_weight_N, 6),
-                units.label("force"),
-            ),
-            (f"C_N,max ({fe.CN_max_source})", fmt(fe.CN_max), "–"),
-            (
-                "C_N,min",
-                "not given: negative stall line not drawn" if fe.CN_min is None else fmt(fe.CN_min),
-                "–",
-            ),
-            ("C_Lα (gust lines)", fmt(fe.lift_slope_per_rad), "1/rad"),
-            ("K_g (at the case's altitude)", fmt(fe.K_g), "–"),
-        ],
+        "weight": _weight_rows(fe, units),
         "speed_unit": units.label("airspeed"),
         "gust_unit": units.label("gust_velocity"),
         "force_unit": units.label("force"),
-        "speeds": [
-            {
-                "name": SPEED_NAMES.get(s.name, s.name),
-                "value": units.number("airspeed", s.V_eas_mps),
-                "source": s.source,
-            }
-            for s in fe.speeds
-        ],
-        "load_factors": [
-            ("positive limit manoeuvring load factor n_1", fmt(lf.positive), lf.positive_source),
-            (
-                "negative limit manoeuvring load factor n_2 (to V_C)",
-                fmt(lf.negative),
-                lf.negative_source,
-            ),
-            ("negative load factor at V_D", fmt(lf.negative_at_VD), lf.negative_at_VD_source),
-            ("positive load factor, flaps extended", fmt(lf.flaps), lf.flaps_source),
-        ],
-        "gust_lines": [
-            {
-                "speed": g.speed_point,
-                "V": units.number("airspeed", g.V_eas_mps),
-                "U_de": units.number("gust_velocity", g.U_de_mps),
-                "delta_n": fmt(g.delta_n),
-                "n_pos": fmt(g.n_pos),
-                "n_neg": fmt(g.n_neg),
-                "source": g.source,
-            }
-            for g in fe.gust_lines
-        ],
-        "tail_loads": [
-            {
-                "speed": t.speed_point,
-                "V": units.number("airspeed", t.V_eas_mps),
-                "U_de": units.number("gust_velocity", t.U_de_mps),
-                "Y_vt": units.number("force", t.Y_vt_N),
-            }
-            for t in fe.tail_loads
-        ],
+        "speeds": _speed_rows(fe, units),
+        "load_factors": _load_factor_rows(fe.load_factors),
+        "gust_lines": _gust_line_rows(fe, units),
+        "tail_loads": _tail_load_rows(fe, units),
         "tail_source": fe.tail_loads[0].source if fe.tail_loads else "",
-        "checks": [
-            {
-                "speed": c.speed,
-                "V": units.number("airspeed", c.V_eas_mps),
-                "minimum": units.number("airspeed", c.minimum_mps),
-                "meets": "meets" if c.meets else "BELOW THE MINIMUM",
-                "rule": c.rule,
-                "source": c.source,
-                "status": f"[{c.status}]",
-            }
-            for c in fe.minimum_speeds
-        ],
-        "governing": [
-            {
-                "speed": g.speed,
-                "V": units.number("airspeed", g.V_eas_mps),
-                "m_pos": fmt(g.manoeuvre_pos),
-                "g_pos": fmt(g.gust_pos),
-                "pos": g.governs_pos,
-                "m_neg": "—" if g.manoeuvre_neg is None else fmt(g.manoeuvre_neg),
-                "g_neg": fmt(g.gust_neg),
-                "neg": g.governs_neg or "—",
-            }
-            for g in fe.governing
-        ],
+        "checks": _minimum_speed_rows(fe, units),
+        "governing": _governing_rows(fe, units),
         "checked": bool(fe.minimum_speeds),
     }
+
+
+def _weight_rows(fe: FlightEnvelopeResults, units: Presentation) -> list[tuple[str, str, str]]:
+    """Weight, wing loading and the coefficients of the gust lines."""
+    return [
+        ("mass (the case's)", units.number("mass", fe.mass_kg, 6), units.label("mass")),
+        (
+            "wing loading W/S",
+            units.number("pressure", fe.wing_loading_pa, 6),
+            units.label("pressure"),
+        ),
+        (
+            f"W of 23.337 / 25.337 ({fe.limit_weight_source})",
+            units.number("force", fe.limit_weight_N, 6),
+            units.label("force"),
+        ),
+        (f"C_N,max ({fe.CN_max_source})", fmt(fe.CN_max), "–"),
+        (
+            "C_N,min",
+            "not given: negative stall line not drawn" if fe.CN_min is None else fmt(fe.CN_min),
+            "–",
+        ),
+        ("C_Lα (gust lines)", fmt(fe.lift_slope_per_rad), "1/rad"),
+        ("K_g (at the case's altitude)", fmt(fe.K_g), "–"),
+    ]
+
+
+def _speed_rows(fe: FlightEnvelopeResults, units: Presentation) -> list[dict[str, str]]:
+    """The design speeds (EAS) with their sources."""
+    return [
+        {
+            "name": SPEED_NAMES.get(s.name, s.name),
+            "value": units.number("airspeed", s.V_eas_mps),
+            "source": s.source,
+        }
+        for s in fe.speeds
+    ]
+
+
+def _load_factor_rows(lf: LoadFactorResults) -> list[tuple[str, str, str]]:
+    """The category's limit manoeuvring load factors with their sources."""
+    return [
+        ("positive limit manoeuvring load factor n_1", fmt(lf.positive), lf.positive_source),
+        (
+            "negative limit manoeuvring load factor n_2 (to V_C)",
+            fmt(lf.negative),
+            lf.negative_source,
+        ),
+        ("negative load factor at V_D", fmt(lf.negative_at_VD), lf.negative_at_VD_source),
+        ("positive load factor, flaps extended", fmt(lf.flaps), lf.flaps_source),
+    ]
+
+
+def _gust_line_rows(fe: FlightEnvelopeResults, units: Presentation) -> list[dict[str, str]]:
+    """Gust load factors n = 1 ± Δn at each speed point of the basis."""
+    return [
+        {
+            "speed": g.speed_point,
+            "V": units.number("airspeed", g.V_eas_mps),
+            "U_de": units.number("gust_velocity", g.U_de_mps),
+            "delta_n": fmt(g.delta_n),
+            "n_pos": fmt(g.n_pos),
+            "n_neg": fmt(g.n_neg),
+            "source": g.source,
+        }
+        for g in fe.gust_lines
+    ]
+
+
+def _tail_load_rows(fe: FlightEnvelopeResults, units: Presentation) -> list[dict[str, str]]:
+    """The vertical-tail gust loads at the basis's speed points."""
+    return [
+        {
+            "speed": t.speed_point,
+            "V": units.number("airspeed", t.V_eas_mps),
+            "U_de": units.number("gust_velocity", t.U_de_mps),
+            "Y_vt": units.number("force", t.Y_vt_N),
+        }
+        for t in fe.tail_loads
+    ]
+
+
+def _minimum_speed_rows(fe: FlightEnvelopeResults, units: Presentation) -> list[dict[str, str]]:
+    """The design speeds against the minima of 23.335."""
+    return [
+        {
+            "speed": c.speed,
+            "V": units.number("airspeed", c.V_eas_mps),
+            "minimum": units.number("airspeed", c.minimum_mps),
+            "meets": "meets" if c.meets else "BELOW THE MINIMUM",
+            "rule": c.rule,
+            "source": c.source,
+            "status": f"[{c.status}]",
+        }
+        for c in fe.minimum_speeds
+    ]
+
+
+def _governing_rows(fe: FlightEnvelopeResults, units: Presentation) -> list[dict[str, str]]:
+    """Gust or manoeuvre: which governs at each speed, both signs."""
+    return [
+        {
+            "speed": g.speed,
+            "V": units.number("airspeed", g.V_eas_mps),
+            "m_pos": fmt(g.manoeuvre_pos),
+            "g_pos": fmt(g.gust_pos),
+            "pos": g.governs_pos,
+            "m_neg": "—" if g.manoeuvre_neg is None else fmt(g.manoeuvre_neg),
+            "g_neg": fmt(g.gust_neg),
+            "neg": g.governs_neg or "—",
+        }
+        for g in fe.governing
+    ]
