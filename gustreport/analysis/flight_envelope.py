@@ -50,17 +50,7 @@ def flight_envelope_values(
     notices: list[str] = []
     rules = None if ac.category is None else regulations.load_category_rules(ac.category)
     ws = ac.weight_N / ac.wing_area_m2
-    if ac.design_weights is not None:
-        W_limit = ac.design_weights.maximum_takeoff_kg * ac.weight_N / ac.mass_kg
-        W_source = "aircraft.design_weights.maximum_takeoff"
-    else:
-        W_limit = ac.weight_N
-        W_source = "the case's weight (aircraft.design_weights not given)"
-        if rules is not None:
-            notices.append(
-                "flight_envelope: the design maximum take-off weight of 23.337 / 25.337 and "
-                "23.335(a) is taken as the case's weight (aircraft.design_weights not given)"
-            )
+    W_limit, W_source = _limit_weight(case, rules is not None, notices)
     loads = _load_factors(fe, rules, W_limit, warnings)
     VS = vn.stall_speed(ws, fe.CN_max)
     VSF = None if fe.CN_max_flaps is None else vn.stall_speed(ws, fe.CN_max_flaps)
@@ -92,12 +82,7 @@ def flight_envelope_values(
             )
     n_disc = None if disc.delta_n is None else (disc.n_limit_pos, disc.n_limit_neg)
     V_case = disc.equivalent_airspeed_mps
-    design_speed = {"VB": fe.VB, "VC": fe.VC, "VD": fe.VD}.get(fl.speed_point)
-    if design_speed is not None and abs(V_case / design_speed - 1) > 0.01:
-        notices.append(
-            f"the case's condition ({fl.speed_point}, {V_case / KT:.1f} kt EAS) is not at the "
-            f"envelope's {fl.speed_point} = {design_speed / KT:.1f} kt EAS"
-        )
+    notices.extend(_condition_off_design_speed(fe, fl.speed_point, V_case))
     result = FlightEnvelopeResults(
         category=ac.category,
         discrete_basis=basis.name,
@@ -126,6 +111,35 @@ def flight_envelope_values(
         curves=curves,
     )
     return result, warnings, notices
+
+
+def _limit_weight(case: Case, category_given: bool, notices: list[str]) -> tuple[float, str]:
+    """The design maximum take-off weight W of 23.337 / 25.337 and 23.335(a) [N], and
+    where it comes from (the case's weight when aircraft.design_weights is not given)."""
+    ac = case.aircraft
+    if ac.design_weights is not None:
+        W = ac.design_weights.maximum_takeoff_kg * ac.weight_N / ac.mass_kg
+        return W, "aircraft.design_weights.maximum_takeoff"
+    if category_given:
+        notices.append(
+            "flight_envelope: the design maximum take-off weight of 23.337 / 25.337 and "
+            "23.335(a) is taken as the case's weight (aircraft.design_weights not given)"
+        )
+    return ac.weight_N, "the case's weight (aircraft.design_weights not given)"
+
+
+def _condition_off_design_speed(
+    fe: FlightEnvelope, speed_point: str, V_case_mps: float
+) -> list[str]:
+    """A notice when the case flies its speed point at another speed than the envelope's
+    design speed of that name (more than 1 % apart, EAS)."""
+    design_speed = {"VB": fe.VB, "VC": fe.VC, "VD": fe.VD}.get(speed_point)
+    if design_speed is None or abs(V_case_mps / design_speed - 1) <= 0.01:
+        return []
+    return [
+        f"the case's condition ({speed_point}, {V_case_mps / KT:.1f} kt EAS) is not at the "
+        f"envelope's {speed_point} = {design_speed / KT:.1f} kt EAS"
+    ]
 
 
 def _load_factors(
