@@ -73,6 +73,8 @@ def analyze(case: Case) -> Results:
         (an unstable or undamped mode, a divergent R_6, an altitude outside the
         regulation's tables).
     """
+    # Long only because it spells the Results out in results.yaml's key order; each step
+    # is a named function of its own.
     _check_convergence(case)
     fl = case.flight
     with extreme_inputs_as_case_errors():

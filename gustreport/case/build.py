@@ -397,6 +397,9 @@ def _flight_profile(
     unconservative above sea level. Data that no basis uses are only named (``used``
     False: the caller warns).
     """
+    # One function on purpose: the checks depend on each other in this order (a value
+    # given twice, F_g given both ways, Z_mo required once F_g is used) over the same key
+    # lists; split, those lists would be passed from piece to piece.
     fp = raw.regulation.flight_profile
     fp_R = fp is not None and (fp.R1 is not None or fp.R2 is not None)
     weights = aircraft.design_weights
