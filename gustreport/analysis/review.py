@@ -14,6 +14,9 @@ asks of it:
     hold it);
   - ``limit``: the governing Δn (so the limit load factors n = 1 ± Δn) or Y_VT rose
     beyond the previous revision's: the earlier substantiation does not cover it;
+  - ``manoeuvre``: a gust load factor n = 1 ± Δn of any method crossed the limit
+    manoeuvring load factor of the V-n block (n_1 or n_2, 23.337 / 25.337), either way:
+    which of gust and manoeuvre sets the limit load changed;
   - ``sign``: a negative limit load factor crossed 0 g;
   - ``chart-range``: an operating point (a k0, s k0, ζ of either plane) crossed the
     limits of the paper's charts;
@@ -223,7 +226,7 @@ class ValueRow:
 class Flag:
     """A change that may change the conclusion (kinds in the module docstring)."""
 
-    kind: Literal["method", "limit", "sign", "chart-range"]
+    kind: Literal["method", "limit", "manoeuvre", "sign", "chart-range"]
     keys: tuple[str, ...]  # the results keys it is about
     short: str  # a few words, for the console summary
     message: str
@@ -466,7 +469,8 @@ def _value_row(key: str, label: str, unit: str, old: Any, new: Any, kind: str) -
         old=old,
         new=new,
         change=float(new - old) if numbers and kind == "changed" else (0.0 if numbers else None),
-        rel_change=relative_change(old, new) if numbers else None,
+        # equal to 1e-12 is no change: a rounding residue is not shown as one
+        rel_change=(relative_change(old, new) if kind == "changed" else 0.0) if numbers else None,
         kind=kind,
     )
 
@@ -544,6 +548,7 @@ def review_flags(old: Mapping[str, Any], new: Mapping[str, Any]) -> tuple[Flag, 
     flags: list[Flag] = []
     for key, _, _ in GOVERNED:
         flags += _governing_flags(governing(old, new, key), old, new)
+    flags += _manoeuvre_flags(old, new)
     flags += _sign_flags(old, new)
     flags += _chart_range_flags(old, new)
     return tuple(flags)
@@ -594,6 +599,43 @@ def _limit_factors(values: Mapping[str, Any], method: Method) -> str:
     if not (_is_number(pos) and _is_number(neg)):
         return "n not given"
     return f"{pos:+.4g}/{neg:+.4g} g"
+
+
+MANOEUVRE_LIMITS = (
+    ("n_limit_pos", "positive", "n_1", 1.0),
+    ("n_limit_neg", "negative", "n_2", -1.0),
+)
+"""(gust load factor suffix, flight_envelope.load_factors key, symbol, sign): a gust load
+factor beyond the manoeuvring limit is one with sign·(n_gust − n_limit) > 0."""
+
+
+def _manoeuvre_flags(old: Mapping[str, Any], new: Mapping[str, Any]) -> list[Flag]:
+    """Gust load factors that crossed the limit manoeuvring load factor of their own
+    revision (both revisions must give the V-n block)."""
+    flags = []
+    for method in METHODS:
+        for suffix, limit, symbol, sign in MANOEUVRE_LIMITS:
+            key, limit_key = f"{method.block}.{suffix}", f"flight_envelope.load_factors.{limit}"
+            values = [(r.get(key), r.get(limit_key)) for r in (old, new)]
+            if not all(_is_number(n) and _is_number(lim) for n, lim in values):
+                continue
+            beyond = [sign * (n - lim) > 0 and not same(n, lim) for n, lim in values]
+            if beyond[0] == beyond[1]:
+                continue
+            (a, lim_a), (b, lim_b) = values
+            now = "now exceeds" if beyond[1] else "no longer exceeds"
+            sets = "the gust" if beyond[1] else "the manoeuvre"
+            flags.append(
+                Flag(
+                    "manoeuvre",
+                    (key, limit_key),
+                    f"{method.name} gust n {now} {symbol}",
+                    f"n of the {method.label}, {a:+.4g} → {b:+.4g} g, {now} the {limit} "
+                    f"limit manoeuvring load factor {symbol} ({lim_a:+.4g} → {lim_b:+.4g} g, "
+                    f"{limit_key}; 23.337 / 25.337): {sets} sets the {limit} limit load.",
+                )
+            )
+    return flags
 
 
 def _sign_flags(old: Mapping[str, Any], new: Mapping[str, Any]) -> list[Flag]:

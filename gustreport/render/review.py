@@ -53,6 +53,7 @@ KEYWORDS = ["gust loads", "case review", "revision change", "gustreport"]
 FLAG_KINDS = {
     "method": "governing method",
     "limit": "limit load",
+    "manoeuvre": "manoeuvre limit",
     "sign": "0 g crossed",
     "chart-range": "chart range",
 }

@@ -202,6 +202,62 @@ def test_a_negative_limit_load_factor_crossing_zero_g_is_flagged():
     assert set(back) == {"sign"} and "no longer reaches" in back["sign"].message
 
 
+def test_a_gust_load_factor_crossing_the_manoeuvring_limit_is_flagged_both_ways():
+    old = {"discrete.n_limit_pos": 3.63, "discrete.n_limit_neg": -1.63,
+           "flight_envelope.load_factors.positive": 3.8,
+           "flight_envelope.load_factors.negative": -1.52}  # fmt: skip
+    new = {**old, "discrete.n_limit_pos": 3.87, "discrete.n_limit_neg": -1.87}
+    up = [f for f in review_flags(old, new) if f.kind == "manoeuvre"]
+    assert [f.keys for f in up] == [
+        ("discrete.n_limit_pos", "flight_envelope.load_factors.positive")
+    ]  # the negative side was beyond n_2 = -1.52 in both revisions: no crossing
+    assert "now exceeds the positive limit manoeuvring load factor n_1" in up[0].message
+    assert "the gust sets the positive limit load" in up[0].message
+    down = [f for f in review_flags(new, old) if f.kind == "manoeuvre"]
+    assert len(down) == 1 and "no longer exceeds" in down[0].message
+    # the limit itself may move: a lower n_2 the old gust did not reach
+    lower = {**old, "flight_envelope.load_factors.negative": -1.7}
+    neg = [f for f in review_flags(old, lower) if f.kind == "manoeuvre"]
+    assert [f.keys[0] for f in neg] == ["discrete.n_limit_neg"]
+    assert "no longer exceeds the negative" in neg[0].message
+    # without the V-n block in both revisions there is nothing to cross
+    bare = {k: v for k, v in old.items() if not k.startswith("flight_envelope")}
+    assert [f for f in review_flags(bare, new) if f.kind == "manoeuvre"] == []
+
+
+def test_a_steeper_lift_curve_takes_the_singles_gust_past_its_3_8_g(tmp_path):
+    """utility-single-us: C_Lα 4.41 -> 4.9 /rad raises the Pratt gust's n = 1 + Δn above
+    the category's limit manoeuvring load factor, 3.8 g (23.337(a)(1): n = 2.1 +
+    24,000/(W + 10,000) need not be more than 3.8; W = 2,200 lb gives 3.97, so 3.8)."""
+    from tests.conftest import CASES
+
+    base = CASES / "utility-single-us.yaml"
+    new = tmp_path / "steeper.yaml"
+    text = base.read_text(encoding="utf-8")
+    assert text.count("CL_alpha: 4.41") == 1
+    new.write_text(text.replace("CL_alpha: 4.41", "CL_alpha: 4.9"), encoding="utf-8")
+    review = review_cases(base, new)
+    n_old = review.old.results.discrete.n_limit_pos
+    n_new = review.new.results.discrete.n_limit_pos
+    assert 2.1 + 24_000 / (2_200 + 10_000) > 3.8
+    assert review.new.results.flight_envelope.load_factors.positive == 3.8
+    assert n_old < 3.8 < n_new
+    flags = [f for f in review.flags if f.kind == "manoeuvre"]
+    assert [f.keys[0] for f in flags] == ["discrete.n_limit_pos"]
+
+
+def test_unchanged_design_values_show_no_relative_change(tmp_path):
+    """β_max truncates only the N0 integrals (Eqs. 22, 23): Ā (untruncated R_0, R_2, R_4)
+    and so the continuous Δn come out equal to rounding, the discrete values exactly.
+    Their rows say 0, not the rounding residue of two equal analyses."""
+    new = edited(tmp_path, "b.yaml", ("beta_max: 10", "beta_max: 12"))
+    rows = rows_by_key(review_cases(SAMPLE, new).design)
+    keys = ("design.delta_n", "design.n_limit_pos", "design.Y_vt_N", "discrete.delta_n")
+    for key in keys:
+        assert rows[key].kind == "same"
+        assert rows[key].rel_change == 0.0 and rows[key].change == 0.0
+
+
 def test_an_operating_point_leaving_the_papers_charts_is_flagged(tmp_path):
     # a k0 = a c̄ω0/(2U): a = 0.8 gives 0.0289; a = 12 gives 12/0.8 times that, past 0.4.
     new = edited(tmp_path, "a.yaml", ("vertical: 0.8", "vertical: 12.0"))
