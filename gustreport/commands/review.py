@@ -27,10 +27,15 @@ from gustreport.commands.common import (
     EXIT_SAME,
     Subparsers,
     command,
-    out_option,
+    shown_path,
 )
 from gustreport.errors import CaseError
-from gustreport.output.folder import OutputFolder
+from gustreport.output.folder import MANIFEST_FILE, REVIEW_HTML, REVIEW_PDF, OutputFolder
+
+REVIEWS_OUT = Path("out", "reviews")
+"""The default output folder of reviews: a folder of its own, because an output folder
+holds one revision of a case, and out/<id>/ holds the reports a run issued (often of the
+old revision under review)."""
 
 GIT_TIMEOUT_S = 60.0
 """A git command that takes longer than this is taken for a hung one (a network file
@@ -60,7 +65,13 @@ def add_parser(subparsers: Subparsers) -> argparse.ArgumentParser:
         metavar="REV",
         help="review CASE against its git revision REV (a commit, tag or branch, HEAD~1)",
     )
-    out_option(parser)
+    parser.add_argument(
+        "--out",
+        type=Path,
+        default=REVIEWS_OUT,
+        metavar="DIR",
+        help=f"output folder (default: {REVIEWS_OUT}, beside the runs' out/<id>/ folders)",
+    )
     parser.set_defaults(func=cmd_review)
     return parser
 
@@ -77,14 +88,32 @@ def cmd_review(args: argparse.Namespace) -> int:
     review = _review(args.files, args.since)
     from gustreport.render.review import render_review  # WeasyPrint only when it is used
 
+    folder = OutputFolder(args.out, review.new.case.id)
+    _refuse_other_revisions_outputs(folder, review.new.case.sha256)
     files = render_review(review)
-    written = OutputFolder(args.out, review.new.case.id).write(
-        files, revision=review.new.case.sha256
-    )
+    written = folder.write(files, revision=review.new.case.sha256)
     print(review.summary())
     for path in written:
-        print(f"  wrote {path}")
+        print(f"  wrote {shown_path(path)}")
     return EXIT_CHANGED if review.changed else EXIT_SAME
+
+
+def _refuse_other_revisions_outputs(folder: OutputFolder, revision: str) -> None:
+    """A review is written into a folder of the new revision; files the program wrote
+    there for another revision (a run's reports) would be removed: refuse instead."""
+    current = folder.manifest()
+    if current is None or current.revision == revision:
+        return
+    others = sorted(set(current.files) - {REVIEW_HTML, REVIEW_PDF, MANIFEST_FILE})
+    if others:
+        raise CaseError(
+            f"{folder.path} holds {', '.join(others)} of another revision of the case "
+            f"(sha256 {(current.revision or '?')[:12]}…); writing the review there would "
+            "remove them",
+            key="--out",
+            value=str(folder.path.parent),
+            expected=f"an output folder for reviews (the default, {REVIEWS_OUT})",
+        )
 
 
 def _review(files: list[Path], since: str | None) -> Review:

@@ -117,6 +117,40 @@ def test_a_flagged_review_names_its_flags_in_the_summary(run_cli, tmp_path, quic
     assert "2 flags: Y_VT now governed by the Pratt discrete gust" in stdout.splitlines()[0]
 
 
+def test_by_default_a_review_leaves_the_issued_reports_alone(
+    run_cli, tmp_path, quick_render, monkeypatch
+):
+    """run A, then review A -> B: out/<id>/ still holds A's run, the review is in
+    out/reviews/<id>/."""
+    monkeypatch.chdir(tmp_path)
+    new = edited(tmp_path / "new.yaml", ("Cm_alpha: -1.03", "Cm_alpha: -0.9"))
+    assert run_cli("run", SAMPLE, "--no-pdf", "-q")[0] == 0
+    issued = (tmp_path / "out" / "paper-sample" / "results.yaml").read_bytes()
+    status, stdout, err = run_cli("review", SAMPLE, new)
+    assert status == 1, err
+    assert "  wrote out/reviews/paper-sample/review.html" in stdout.splitlines()
+    assert (tmp_path / "out" / "reviews" / "paper-sample" / REVIEW_HTML).is_file()
+    assert (tmp_path / "out" / "paper-sample" / "results.yaml").read_bytes() == issued
+
+
+def test_a_review_into_a_folder_of_another_revisions_run_is_refused(run_cli, tmp_path):
+    out = tmp_path / "out"
+    new = edited(tmp_path / "new.yaml", ("Cm_alpha: -1.03", "Cm_alpha: -0.9"))
+    assert run_cli("run", SAMPLE, "--no-pdf", "--out", out)[0] == 0
+    before = files_under(out)
+    status, _, err = run_cli("review", SAMPLE, new, "--out", out)
+    assert status == 2
+    assert "holds results.yaml of another revision of the case" in err
+    assert "would remove them" in err and "out/reviews" in err
+    assert files_under(out) == before
+    # the same revision's folder takes the review beside the run's files
+    status, _, err = run_cli("review", new, SAMPLE, "--out", out)
+    assert status == 1, err
+    assert {"results.yaml", REVIEW_HTML, REVIEW_PDF} <= {
+        p.name for p in (out / "paper-sample").iterdir()
+    }
+
+
 def test_the_real_renderer_writes_a_pdf(run_cli, tmp_path, monkeypatch):
     monkeypatch.setenv("SOURCE_DATE_EPOCH", "1765000000")
     new = edited(tmp_path / "new.yaml", ("Cm_alpha: -1.03", "Cm_alpha: -0.9"))
@@ -267,4 +301,5 @@ def test_the_command_line_dispatches_review():
 
     args = build_parser().parse_args(["review", "case.yaml", "--since", "HEAD~2"])
     assert args.func is review_command.cmd_review
-    assert (args.files, args.since, args.out) == ([Path("case.yaml")], "HEAD~2", Path("out"))
+    assert (args.files, args.since) == ([Path("case.yaml")], "HEAD~2")
+    assert args.out == Path("out", "reviews")  # beside the runs' out/<id>/, not in them
