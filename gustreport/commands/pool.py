@@ -194,9 +194,9 @@ def _stop(
     try:
         cf.wait(futures)
     except KeyboardInterrupt:
-        with _sigint_ignored():
+        with _sigint_ignored(), _cancelled_futures_race_ignored():
             _end_workers(pool)
-            pool.shutdown(wait=True, cancel_futures=True)
+            pool.shutdown(wait=True, cancel_futures=True)  # joins the manager thread
             _record_finished(futures, record, done)
             abandoned([i for i in futures.values() if i not in done])
         return
@@ -217,6 +217,25 @@ def _end_workers(pool: cf.ProcessPoolExecutor) -> None:
             with contextlib.suppress(OSError, AttributeError):
                 p.kill()
             p.join(WORKER_STOP_S)
+
+
+@contextlib.contextmanager
+def _cancelled_futures_race_ignored() -> Iterator[None]:
+    """Silence CPython's gh-107219 while the workers are ended: before 3.12 the pool's
+    manager thread, finding its workers gone, sets BrokenProcessPool on futures this
+    module has cancelled and dies printing a traceback of InvalidStateError. Any other
+    exception of any thread is reported as usual."""
+    previous = threading.excepthook
+
+    def hook(args: threading.ExceptHookArgs) -> None:
+        if not issubclass(args.exc_type, cf.InvalidStateError):
+            previous(args)
+
+    threading.excepthook = hook
+    try:
+        yield
+    finally:
+        threading.excepthook = previous
 
 
 @contextlib.contextmanager

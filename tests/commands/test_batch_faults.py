@@ -136,21 +136,25 @@ def processes_mentioning(text: str) -> list[int]:
 
 
 def test_a_double_ctrl_c_ends_a_parallel_batch_within_seconds(tmp_path):
+    """Ctrl-C at a terminal signals the whole process group (workers too). Eight cases on
+    two workers: two running, one queued, the rest cancelled, which is where CPython
+    before 3.12 (gh-107219) printed an InvalidStateError traceback."""
     started = tmp_path / "started"
     started.mkdir()
     out = tmp_path / "out"
-    paths = [str(p) for p in cases(tmp_path, 4)]
+    paths = [str(p) for p in cases(tmp_path, 8)]
     args = ["run", *paths, "--out", str(out), "--no-pdf", "--jobs", "2"]
     proc = subprocess.Popen([sys.executable, "-c", DRIVER, str(started), *args], cwd=ROOT,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)  # fmt: skip
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)  # fmt: skip
     deadline = time.monotonic() + 120
     while len(list(started.iterdir())) < 2 or not (out / "case-0" / "results.yaml").exists():
         assert proc.poll() is None, proc.communicate()
         assert time.monotonic() < deadline, "the slow cases did not start"
         time.sleep(0.05)
-    proc.send_signal(signal.SIGINT)
+    os.killpg(proc.pid, signal.SIGINT)
     time.sleep(0.5)
-    proc.send_signal(signal.SIGINT)
+    os.killpg(proc.pid, signal.SIGINT)
     start = time.monotonic()
     try:
         _, stderr = proc.communicate(timeout=30)
@@ -164,6 +168,6 @@ def test_a_double_ctrl_c_ends_a_parallel_batch_within_seconds(tmp_path):
     assert processes_mentioning(str(out)) == []  # no worker left behind
     rows = summary(out)
     assert [(r["id"], r["status"]) for r in rows] == [
-        ("case-0", "ok"), ("case-1", "not run"), ("case-2", "not run"), ("case-3", "not run"),
+        ("case-0", "ok"), *((f"case-{i}", "not run") for i in range(1, 8)),
     ]  # fmt: skip
     assert not [p for p in out.iterdir() if p.name.startswith(".")]  # staging, locks
