@@ -240,6 +240,7 @@ def run_batch(
 
     def fail(i: int, reason: str) -> CaseOutcome:
         path = str(paths[i])
+        abandoned([i])  # a worker that died mid-case left its staging folder and lock
         return CaseOutcome(path, "error", ids.get(path), message=reason)
 
     def abandoned(indices: list[int]) -> None:  # workers ended mid-case: their leftovers
@@ -442,7 +443,7 @@ def _table_message(row: dict[str, Any]) -> list[str]:
     message = row["message"]
     if row["status"] in ("ok", "skipped") or not message:
         return []
-    if row["status"] == "error":
+    if row["status"] == "error" and message.startswith("Traceback"):
         return [message.splitlines()[-1] + "  (traceback above)"]
     return message.splitlines()
 

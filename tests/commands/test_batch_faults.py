@@ -83,6 +83,29 @@ def test_a_killed_worker_fails_only_its_case_and_the_others_finish(tmp_path, mon
     assert not [p for p in out.iterdir() if p.name.startswith(".")]
 
 
+def test_a_worker_killed_while_writing_leaves_nothing_and_is_not_called_a_traceback(
+    tmp_path, monkeypatch
+):
+    """SIGKILL inside the folder swap of case-1 (its lock held, its staging folder
+    written): the batch removes both, and the console row gives the reason, not a
+    pointer to a traceback that was never printed."""
+    real = folder_module._write_synced
+
+    def killed_writing_case_1(path, data):  # runs in the forked workers
+        if path.parent.name.startswith(".case-1"):
+            os.kill(os.getpid(), signal.SIGKILL)
+        return real(path, data)
+
+    monkeypatch.setattr(folder_module, "_write_synced", killed_writing_case_1)
+    out = tmp_path / "out"
+    outcomes = run_batch(cases(tmp_path, 3), out, pdf=False, jobs=2)
+    assert [o.status for o in outcomes] == ["ok", "error", "ok"]
+    assert "killed by SIGKILL" in outcomes[1].message
+    assert not [p for p in out.iterdir() if p.name.startswith(".")]  # staging, lock
+    table = batch.summary_table(outcomes)
+    assert "traceback above" not in table and "killed by SIGKILL" in table
+
+
 def test_a_full_disk_while_the_summary_is_written_is_an_os_error(tmp_path, monkeypatch, run_cli):
     real = folder_module._write_synced
 
