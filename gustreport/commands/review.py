@@ -27,6 +27,7 @@ from gustreport.commands.common import (
     EXIT_SAME,
     Subparsers,
     command,
+    print_messages,
     shown_path,
 )
 from gustreport.errors import CaseError
@@ -95,6 +96,13 @@ def cmd_review(args: argparse.Namespace) -> int:
     print(review.summary())
     for path in written:
         print(f"  wrote {shown_path(path)}")
+    old_id, new_id = review.old.case.id, review.new.case.id
+    if old_id != new_id:  # a renamed case, or two different airplanes: say which
+        notice = (
+            f"the revisions have different case ids ({old_id!r} → {new_id!r}): the review "
+            "is filed under the new one; check that both files are revisions of one case"
+        )
+        print_messages(new_id, (), (notice,), quiet=False)
     return EXIT_CHANGED if review.changed else EXIT_SAME
 
 

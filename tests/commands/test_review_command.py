@@ -151,6 +151,17 @@ def test_a_review_into_a_folder_of_another_revisions_run_is_refused(run_cli, tmp
     }
 
 
+def test_revisions_with_different_ids_are_named_in_a_notice(run_cli, tmp_path, quick_render):
+    new = edited(tmp_path / "renamed.yaml", ("id: paper-sample", "id: sample-rev-b"))
+    status, _, err = run_cli("review", SAMPLE, new, "--out", tmp_path / "out")
+    assert status == 1
+    assert err.startswith(
+        "sample-rev-b: notice: the revisions have different case ids "
+        "('paper-sample' → 'sample-rev-b')"
+    )
+    assert (tmp_path / "out" / "sample-rev-b" / REVIEW_HTML).is_file()
+
+
 def test_the_real_renderer_writes_a_pdf(run_cli, tmp_path, monkeypatch):
     monkeypatch.setenv("SOURCE_DATE_EPOCH", "1765000000")
     new = edited(tmp_path / "new.yaml", ("Cm_alpha: -1.03", "Cm_alpha: -0.9"))
