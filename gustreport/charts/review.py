@@ -36,7 +36,8 @@ METHOD_TICKS = {
 def spectra_overlay_figure(c: OverlayCurves) -> Figure:
     """The response PSDs Φ_n and Φ_YVT (Eq. 2 with Eqs. 12 and 15, σ_g = 1 m/s) of both
     revisions against ω, each revision's ω0 marked."""
-    fig, axes = figure(3.9, 2, 1, sharex=True, left=0.72, hgap=0.3)
+    # legends in the right margin: the curves of both revisions fill the axes' width
+    fig, axes = figure(3.9, 2, 1, sharex=True, left=0.72, right=1.75, hgap=0.3)
     old, new = c.spectra
     for ax, plane, unit, title in (
         (axes[0, 0], "longitudinal", "g²/(rad/s)", "Φₙ, normal load factor (Eq. 2 with Eq. 12)"),
@@ -58,7 +59,7 @@ def spectra_overlay_figure(c: OverlayCurves) -> Figure:
         ax.set_ylim(top * 1e-6, top * 3)
         ax.set_ylabel(f"[{unit}]")
         ax.set_title(title)
-        ax.legend(loc="lower center", ncols=2)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
     axes[1, 0].set_xlabel("circular frequency ω [rad/s]")
     return fig
 
