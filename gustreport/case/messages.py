@@ -3,6 +3,7 @@ the key path, the value, what was expected, and "did you mean" for a misspelt ke
 
 from __future__ import annotations
 
+import datetime as dt
 import difflib
 from collections.abc import Mapping, Sequence
 from typing import Any
@@ -55,4 +56,20 @@ def _one_error(error: Mapping[str, Any]) -> CaseError:
         )
     if kind in ("model_type", "dict_type"):
         message = "expected a mapping of keys"
+    if kind == "string_type" and isinstance(error.get("input"), (int, float, dt.date)):
+        # YAML typed a plain scalar (a date, a number, true/false): the text was meant
+        value = error["input"]
+        text = str(value).lower() if isinstance(value, bool) else value
+        read_as = (
+            "a true/false value" if isinstance(value, bool)
+            else "a date and time" if isinstance(value, dt.datetime)
+            else "a date" if isinstance(value, dt.date)
+            else "a number"
+        )  # fmt: skip
+        return CaseError(
+            f"a text was expected, and YAML read this unquoted value as {read_as}",
+            key=key,
+            value=str(text),
+            expected=f'the text in quotes, e.g. {key.rsplit(".", 1)[-1]}: "{text}"',
+        )
     return CaseError(message, key=key, value=error.get("input"))

@@ -72,6 +72,20 @@ def test_quoted_text_is_not_a_yaml11_form(tmp_path):
     assert case.title == "Off"
 
 
+@pytest.mark.parametrize(
+    ("title", "read_as"),
+    [("2024-02-28", "a date"), ("1234", "a number"), ("true", "a true/false value")],
+)
+def test_an_unquoted_title_that_yaml_types_says_quote_it(title, read_as, tmp_path):
+    path = write_case(tmp_path, edited(TITLE, f"title: {title}\n"))
+    with pytest.raises(CaseError) as info:
+        load_case(path)
+    assert str(info.value) == (
+        f"{path}: title: a text was expected, and YAML read this unquoted value as "
+        f"{read_as} (got '{title}'); expected the text in quotes, e.g. title: \"{title}\""
+    )
+
+
 # Values on which PyYAML's constructors raised a plain Python error (a traceback, exit 1).
 UNREADABLE = {
     "impossible-date": (TITLE, "title: 2024-02-30\n", "title", "not one (day is out of range"),
