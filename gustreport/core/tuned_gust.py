@@ -76,12 +76,12 @@ from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import fft, signal
+from scipy import fft
 
 from gustreport.core.constants import FT, RHO0
 from gustreport.core.design import FlightProfile, flight_profile_factor
@@ -103,20 +103,24 @@ __all__ = [
     "H_REFERENCE_FT",
     "ReferenceGustBreakpoint",
     "TunedGustBasis",
+    "TunedGustDesignValues",
     "TunedGustHistory",
     "TunedGustIntensity",
     "TunedGustPlaneResponse",
     "TunedGustResult",
     "attenuation_filter",
     "design_gust_velocity",
+    "gradient_grids",
     "gust_gradient_grid",
     "gust_spectrum",
     "lateral_gust_response",
     "longitudinal_gust_response",
     "one_minus_cosine_gust",
     "reference_gust_velocity",
+    "reference_gust_velocity_array",
     "true_gust_velocity",
     "tuned_gradient",
+    "tuned_gust_design_values",
     "tuned_gust_flight_profile_factor",
     "tuned_gust_intensity",
     "tuned_gust_response",
@@ -264,28 +268,54 @@ def reference_gust_velocity(basis: TunedGustBasis, speed_point: str, altitude_m:
         Unknown speed point, or an altitude outside the table.
     """
     key = normalise_speed_point(speed_point)
-    U_table = _interpolate_reference(basis, altitude_m)
-    factor = {"VB": basis.factor_VB.value, "VC": 1.0, "VD": basis.factor_VD.value}[key]
-    return U_table * factor
-
-
-def _interpolate_reference(basis: TunedGustBasis, altitude_m: float) -> float:
     if not math.isfinite(altitude_m):
         raise ValueError(f"altitude_m must be finite, got {altitude_m!r}")
-    first, last = basis.breakpoints[0], basis.breakpoints[-1]
-    span = last.altitude_m - first.altitude_m
-    # a tolerance of 1e-9 of the span so that the end altitudes given in metres are accepted
-    if altitude_m < first.altitude_m - 1e-9 * span or altitude_m > last.altitude_m + 1e-9 * span:
+    U_ref = float(reference_gust_velocity_array(basis, key, altitude_m))
+    if math.isnan(U_ref):
+        first, last = basis.breakpoints[0], basis.breakpoints[-1]
         raise ValueError(
             f"altitude {altitude_m:.1f} m ({altitude_m / FT:.0f} ft) is outside the U_ref table "
             f"of {basis.name} ({first.altitude_m / FT:.0f} ft to {last.altitude_m / FT:.0f} ft)"
         )
-    h = min(max(altitude_m, first.altitude_m), last.altitude_m)
-    for lo, hi in itertools.pairwise(basis.breakpoints):
-        if h <= hi.altitude_m:
-            fraction = (h - lo.altitude_m) / (hi.altitude_m - lo.altitude_m)
-            return lo.U_ref_mps + fraction * (hi.U_ref_mps - lo.U_ref_mps)
-    return last.U_ref_mps  # pragma: no cover - h <= last altitude always matches above
+    return U_ref
+
+
+def reference_gust_velocity_array(
+    basis: TunedGustBasis, speed_point: str, altitude_m: ArrayLike
+) -> FloatArray:
+    """U_ref [m/s EAS] of one speed point at many altitudes [m]: the law of
+    :func:`reference_gust_velocity` (25.341(a)(5)), NaN where that function refuses
+    (outside the table, or not finite).
+
+    >>> from gustreport.regulations import load_tuned_gust_basis
+    >>> basis = load_tuned_gust_basis("far25-341a")
+    >>> U = reference_gust_velocity_array(basis, "VD", [0.0, 20000.0])
+    >>> bool(U[0] == 0.5 * 56.0 * 0.3048 and np.isnan(U[1]))
+    True
+    """
+    key = normalise_speed_point(speed_point)
+    factor = {"VB": basis.factor_VB.value, "VC": 1.0, "VD": basis.factor_VD.value}[key]
+    U_table, inside = _interpolate_reference(basis, np.asarray(altitude_m, dtype=float))
+    return np.where(inside, U_table * factor, np.nan)
+
+
+def _interpolate_reference(
+    basis: TunedGustBasis, altitude_m: FloatArray
+) -> tuple[FloatArray, NDArray[np.bool_]]:
+    """(U_ref of the table, inside the table) at each altitude: linear between the
+    breakpoints that bracket it (the lower segment at a breakpoint)."""
+    bp = basis.breakpoints
+    h_bp = np.array([b.altitude_m for b in bp])
+    U_bp = np.array([b.U_ref_mps for b in bp])
+    span = h_bp[-1] - h_bp[0]
+    # a tolerance of 1e-9 of the span so that the end altitudes given in metres are accepted
+    with np.errstate(invalid="ignore"):
+        inside = (altitude_m >= h_bp[0] - 1e-9 * span) & (altitude_m <= h_bp[-1] + 1e-9 * span)
+    h = np.clip(np.where(inside, altitude_m, h_bp[0]), h_bp[0], h_bp[-1])
+    hi = np.clip(np.searchsorted(h_bp, h, side="left"), 1, h_bp.size - 1)
+    lo = hi - 1
+    fraction = (h - h_bp[lo]) / (h_bp[hi] - h_bp[lo])
+    return U_bp[lo] + fraction * (U_bp[hi] - U_bp[lo]), inside
 
 
 def tuned_gust_flight_profile_factor(
@@ -320,8 +350,8 @@ def tuned_gust_flight_profile_factor(
 
 
 def design_gust_velocity(
-    U_ref_mps: float,
-    F_g: float,
+    U_ref_mps: ArrayLike,
+    F_g: ArrayLike,
     H_m: ArrayLike,
     H_reference_m: float = H_REFERENCE_FT * FT,
     exponent: float = 1.0 / 6.0,
@@ -330,12 +360,13 @@ def design_gust_velocity(
 
     Parameters
     ----------
-    U_ref_mps : float
+    U_ref_mps : float or array_like
         Reference gust velocity [m/s EAS] (:func:`reference_gust_velocity`).
-    F_g : float
+    F_g : float or array_like
         Flight profile alleviation factor [-].
     H_m : array_like
-        Gust gradient distance(s) [m], > 0.
+        Gust gradient distance(s) [m], > 0 (broadcast with U_ref and F_g: one row per
+        condition).
     H_reference_m, exponent : float
         350 ft [m] and 1/6.
 
@@ -351,7 +382,7 @@ def design_gust_velocity(
     if not (np.all(np.isfinite(H)) and np.all(H > 0)):
         raise ValueError("H_m must be finite and > 0")
     for name, value in (("U_ref_mps", U_ref_mps), ("F_g", F_g)):
-        if not (math.isfinite(value) and value > 0):
+        if not np.all(np.isfinite(value) & (np.asarray(value) > 0)):
             raise ValueError(f"{name} must be finite and > 0, got {value!r}")
     return U_ref_mps * F_g * (H / H_reference_m) ** exponent
 
@@ -523,18 +554,51 @@ def gust_gradient_grid(
     >>> bool(g.size == 40 and abs(g[0] - 9.144) < 1e-12 and abs(g[-1] - 106.68) < 1e-12)
     True
     """
+    tuned = np.array([list(tuned_H_m)], dtype=float).reshape(1, -1)
+    H = gradient_grids(H_min_m, H_max_m, tuned, points, cluster_points, cluster_width)[0]
+    return H[np.isfinite(H)]
+
+
+def gradient_grids(
+    H_min_m: float,
+    H_max_m: float,
+    tuned_H_m: ArrayLike,
+    points: int = DEFAULT_GRID_POINTS,
+    cluster_points: int = 9,
+    cluster_width: float = 0.15,
+) -> FloatArray:
+    """The grids of :func:`gust_gradient_grid` for many conditions at once [m].
+
+    ``tuned_H_m`` has one row per condition (NaN: no tuned gradient); the result has one
+    row per condition: its grid ascending, then NaN to the common width.
+
+    >>> g = gradient_grids(9.144, 106.68, [[np.nan], [50.0]])
+    >>> [int(np.isfinite(row).sum()) for row in g]
+    [40, 49]
+    """
     if not (math.isfinite(H_min_m) and math.isfinite(H_max_m) and 0 < H_min_m < H_max_m):
         raise ValueError("need 0 < H_min_m < H_max_m")
     if points < 2:
         raise ValueError("points must be >= 2")
-    parts = [np.geomspace(H_min_m, H_max_m, points)]
-    for Ht in tuned_H_m:
+    tuned = np.asarray(tuned_H_m, dtype=float)
+    k = tuned.shape[0]
+    parts = [np.broadcast_to(np.geomspace(H_min_m, H_max_m, points), (k, points))]
+    for Ht in tuned.T:  # one column of tuned gradients at a time, every condition
         lo, hi = Ht * (1 - cluster_width), Ht * (1 + cluster_width)
-        lo, hi = max(lo, H_min_m), min(hi, H_max_m)
-        if lo < hi:
-            parts.append(np.geomspace(lo, hi, cluster_points))
-    H = np.unique(np.concatenate(parts))
-    H[0], H[-1] = H_min_m, H_max_m  # exact ends
+        lo, hi = np.maximum(lo, H_min_m), np.minimum(hi, H_max_m)
+        cluster = np.full((k, cluster_points), np.nan)
+        inside = lo < hi  # False for NaN
+        if inside.any():
+            cluster[inside] = np.geomspace(lo[inside], hi[inside], cluster_points, axis=1)
+        parts.append(cluster)
+    H = np.sort(np.concatenate(parts, axis=1), axis=1)  # NaN last
+    repeated = np.zeros(H.shape, dtype=bool)
+    repeated[:, 1:] = H[:, 1:] == H[:, :-1]  # np.unique of each row
+    H = np.sort(np.where(repeated, np.nan, H), axis=1)
+    count = np.isfinite(H).sum(axis=1)
+    H = H[:, : count.max()]
+    rows = np.arange(k)
+    H[:, 0], H[rows, count - 1] = H_min_m, H_max_m  # exact ends
     return H
 
 
@@ -543,15 +607,17 @@ def gust_gradient_grid(
 # --------------------------------------------------------------------------------------
 
 
-def true_gust_velocity(U_eas_mps: ArrayLike, rho: float) -> FloatArray:
-    """True gust velocity from an equivalent one, U_ds·(ρ0/ρ)^½ [m/s TAS].
+def true_gust_velocity(U_eas_mps: ArrayLike, rho: ArrayLike) -> FloatArray:
+    """True gust velocity from an equivalent one, U_ds·(ρ0/ρ)^½ [m/s TAS] (ρ a float, or
+    an array broadcast with U_ds).
 
     >>> float(true_gust_velocity(10.0, 1.225 / 4))
     20.0
     """
-    if not (math.isfinite(rho) and rho > 0):
+    rho = np.asarray(rho, dtype=float)
+    if not np.all(np.isfinite(rho) & (rho > 0)):
         raise ValueError(f"rho must be finite and > 0, got {rho!r}")
-    return np.asarray(U_eas_mps, dtype=float) * math.sqrt(RHO0 / rho)
+    return np.asarray(U_eas_mps, dtype=float) * np.sqrt(RHO0 / rho)
 
 
 def one_minus_cosine_gust(x_m: ArrayLike, H_m: float, U_ds: float) -> FloatArray:
@@ -630,7 +696,7 @@ def gust_spectrum(
     return out
 
 
-def attenuation_filter(omega: ArrayLike, a: float, c: float, U_mps: float) -> FloatArray:
+def attenuation_filter(omega: ArrayLike, a: float, c: float, U_mps: ArrayLike) -> FloatArray:
     r"""Zero-phase unsteady-lift filter :math:`|\phi| = e^{-ak/2}`, k = ωc̄/(2U) (Eq. 17).
 
     :math:`|\phi|^2 = e^{-ak}` is the paper's attenuation; the phase is not defined there,
@@ -639,7 +705,7 @@ def attenuation_filter(omega: ArrayLike, a: float, c: float, U_mps: float) -> Fl
     >>> float(attenuation_filter(100.0, 0.8, 2.0, 200.0)) == math.exp(-0.2)
     True
     """
-    if not (a >= 0 and c > 0 and U_mps > 0):
+    if not (a >= 0 and c > 0 and np.all(np.asarray(U_mps) > 0)):
         raise ValueError("need a >= 0, c > 0 and U > 0")
     return np.exp(-a * c * np.abs(np.asarray(omega, dtype=float)) / (4.0 * U_mps))
 
@@ -790,16 +856,9 @@ def longitudinal_gust_response(
     -------
     TunedGustPlaneResponse
     """
-
-    def response(omega: FloatArray) -> ComplexArray:
-        out = longitudinal_frequency_response(omega, d, U, Z_w_gust=Z_w_gust, M_w_gust=M_w_gust)
-        return out["delta_n"]
-
-    system = longitudinal_state_space(d, U, Z_w_gust=Z_w_gust, M_w_gust=M_w_gust)
-    return _plane_response(
-        "longitudinal", "delta_n", "g", response, system, U, rho, c, a, H_m, U_ds_mps,
-        method, history_H_m, history_U_ds_mps, samples_per_gust, decay_tolerance, min_record_s,
-    )  # fmt: skip
+    model = _longitudinal_model(d, U, rho, c, a, Z_w_gust, M_w_gust)
+    settings = _Settings(samples_per_gust, decay_tolerance, min_record_s)
+    return _plane_response(model, H_m, U_ds_mps, method, history_H_m, history_U_ds_mps, settings)
 
 
 def lateral_gust_response(
@@ -852,52 +911,24 @@ def lateral_gust_response(
     -------
     TunedGustPlaneResponse
     """
-
-    def response(omega: FloatArray) -> ComplexArray:
-        return lateral_frequency_response(
-            omega, d, U, q, S, b, CY_beta_vt, CY_r_vt, Y_v_gust=Y_v_gust, N_v_gust=N_v_gust
-        )["Y_vt"]
-
-    system = lateral_state_space(
-        d, U, q, S, b, CY_beta_vt, CY_r_vt, Y_v_gust=Y_v_gust, N_v_gust=N_v_gust
-    )
-    return _plane_response(
-        "lateral", "Y_vt", "N", response, system, U, rho, c, a, H_m, U_ds_mps,
-        method, history_H_m, history_U_ds_mps, samples_per_gust, decay_tolerance, min_record_s,
-    )  # fmt: skip
+    model = _lateral_model(d, U, rho, c, a, q, S, b, CY_beta_vt, CY_r_vt, Y_v_gust, N_v_gust)
+    settings = _Settings(samples_per_gust, decay_tolerance, min_record_s)
+    return _plane_response(model, H_m, U_ds_mps, method, history_H_m, history_U_ds_mps, settings)
 
 
 def _plane_response(
-    plane: str,
-    quantity: str,
-    unit: str,
-    response: Callable[[FloatArray], ComplexArray],
-    system: StateSpace,
-    U: float,
-    rho: float,
-    c: float,
-    a: float,
+    model: _PlaneModel,
     H_m: ArrayLike,
     U_ds_mps: ArrayLike,
     method: str,
     history_H_m: Sequence[float],
     history_U_ds_mps: ArrayLike | None,
-    samples_per_gust: int,
-    decay_tolerance: float,
-    min_record_s: float,
+    settings: _Settings,
 ) -> TunedGustPlaneResponse:
-    """Shared engine of the two planes: record design, batched solve, peaks, histories."""
+    """One plane at one condition (``model`` of size 1): input checks, the solve (the
+    engine :func:`_peaks`, or the time integration), peaks and histories."""
     if method not in _METHODS:
         raise ValueError(f"method must be one of {_METHODS}, got {method!r}")
-    for name, value in (("U", U), ("rho", rho), ("c", c)):
-        if not (math.isfinite(value) and value > 0):
-            raise ValueError(f"{name} must be finite and > 0, got {value!r}")
-    if not (math.isfinite(a) and a >= 0):
-        raise ValueError(f"a must be finite and >= 0, got {a!r}")
-    if samples_per_gust < 16:
-        raise ValueError("samples_per_gust must be >= 16")
-    if not 0 < decay_tolerance < 1:
-        raise ValueError("decay_tolerance must be in (0, 1)")
     H = np.asarray(H_m, dtype=float).ravel()
     Uds = np.broadcast_to(np.asarray(U_ds_mps, dtype=float), H.shape).copy()
     if H.size == 0 or not (np.all(np.isfinite(H)) and np.all(H > 0)):
@@ -918,189 +949,44 @@ def _plane_response(
         hist_Uds = np.exp(np.interp(np.log(hist_H), np.log(H), np.log(Uds)))
     else:
         hist_Uds = hist_H
-    all_H = np.concatenate([H, hist_H])
-    all_w = true_gust_velocity(np.concatenate([Uds, hist_Uds]), rho)
-    sigma = _decay_rate(system)
-    fastest = float(np.max(np.abs(np.linalg.eigvals(system.A)), initial=0.0))
-    tau = a * c / (4 * U)
-    dt, n, lead = _record(all_H, U, sigma, fastest, tau, samples_per_gust, decay_tolerance)
-    if n * dt < min_record_s:
-        n = fft.next_fast_len(math.ceil(min_record_s / dt), real=True)
-        n += n % 2
+    _require_decay(model)
+    all_H = np.concatenate([H, hist_H])[None, :]
+    all_U = np.concatenate([Uds, hist_Uds])[None, :]
+    keep = np.zeros(all_H.shape, dtype=bool)
+    keep[0, H.size :] = True
     if method == "fft":
-        y, u = _solve_fft(response, all_H, all_w, U, a, c, dt, n, lead, hist_H.size)
+        peaks, records = _peaks(model, all_H, all_U, settings, keep)
     else:
-        y, u = _solve_time(system, all_H, all_w, U, a, c, dt, n, lead, hist_H.size)
-    pmax, tmax, pmin, tmin = _extremes(y[: H.size], dt)
-    tmax, tmin = tmax - lead, tmin - lead
-    peak_abs = np.maximum(np.abs(pmax), np.abs(pmin))
+        peaks, records = _peaks_by_integration(model, all_H, all_U, settings, keep)
+    dt, lead, sigma = float(records.dt[0]), float(records.lead[0]), float(model.sigma[0])
+    U = float(model.U[0])
+    first = slice(0, H.size)
+    peak_abs = peaks.peak_abs[0, first]
     i = int(np.argmax(peak_abs))
     histories = tuple(
-        _history(Hh, Ud, y[H.size + j], u[j], dt, lead, U, sigma)
+        _history(Hh, Ud, *records.kept[(0, H.size + j)], dt, lead, U, sigma)
         for j, (Hh, Ud) in enumerate(zip(hist_H, hist_Uds, strict=True))
     )
     return TunedGustPlaneResponse(
-        plane=plane,
-        quantity=quantity,
-        unit=unit,
+        plane=model.plane,
+        quantity=model.quantity,
+        unit=model.unit,
         method=method,
         H_m=_frozen(H),
         U_ds_mps=_frozen(Uds),
-        gust_tas_mps=_frozen(all_w[: H.size]),
-        peak_max=_frozen(pmax),
-        peak_min=_frozen(pmin),
-        time_max_s=_frozen(tmax),
-        time_min_s=_frozen(tmin),
+        gust_tas_mps=_frozen(peaks.w[0, first]),
+        peak_max=_frozen(peaks.peak_max[0, first]),
+        peak_min=_frozen(peaks.peak_min[0, first]),
+        time_max_s=_frozen(peaks.time_max[0, first]),
+        time_min_s=_frozen(peaks.time_min[0, first]),
         peak_abs=_frozen(peak_abs),
         critical_index=i,
         critical_H_m=float(H[i]),
         design_value=float(peak_abs[i]),
         time_step_s=dt,
-        record_s=n * dt,
+        record_s=float(records.n[0] * dt),
         histories=histories,
     )
-
-
-def _decay_rate(system: StateSpace) -> float:
-    """Slowest decay rate [1/s] of the poles the gust excites and the output sees.
-
-    Poles cancelled by a zero (within 1e-6 relative) are left out: with the pitch
-    locked (M terms zero) the pitch-rate pole at 0 is neither excited nor seen.
-    """
-    z, p, _ = signal.ss2zpk(system.A, system.B, system.C, system.D)
-    poles = list(p)
-    for zero in z:
-        for j, pole in enumerate(poles):
-            if abs(pole - zero) <= 1e-6 * max(1.0, abs(pole)):
-                del poles[j]
-                break
-    if not poles:
-        return math.inf  # a pure gain: the response is the (filtered) gust itself
-    rates = [-pole.real for pole in poles]
-    if min(rates) <= 0:
-        raise ValueError(
-            f"the mode with pole {poles[int(np.argmin(rates))]:.4g} 1/s is not damped: the "
-            "response to a single gust does not decay"
-        )
-    return float(min(rates))
-
-
-# Offset left by the Poisson-kernel tails of the neighbouring periods, relative to the gust.
-_FILTER_TAIL_TOLERANCE = 1e-5
-
-
-def _record(
-    H: FloatArray,
-    U: float,
-    sigma: float,
-    fastest: float,
-    tau: float,
-    samples_per_gust: int,
-    decay_tolerance: float,
-) -> tuple[float, int, float]:
-    """Time step, number of samples and gust start time of the periodic record.
-
-    dt: ``samples_per_gust`` steps over the shortest gust 2H/U, and at least 64 steps per
-    radian of the fastest pole. Length: the gust start ``lead`` (room for the filter's
-    precursor), the longest gust, and ln(1/``decay_tolerance``)/σ for the slowest decay;
-    and at least (π τ T0/(6 ε))^½, τ = a c̄/(4U), ε = 1e-5: the zero-phase filter's
-    kernel τ/(π(τ² + t²)) decays only as 1/t², and the periodic record adds the tails of
-    all other periods, an offset of about (w_g T0/2)·πτ/(3T²) in the filtered gust.
-    """
-    T0 = 2 * H / U
-    dt = float(T0.min()) / samples_per_gust
-    if fastest > 0:
-        dt = min(dt, 1.0 / (64.0 * fastest))
-    decay = math.log(1 / decay_tolerance) / sigma if math.isfinite(sigma) else 0.0
-    lead = 0.25 * float(T0.max()) + 0.05 * decay
-    length = lead + float(T0.max()) + decay
-    length = max(length, math.sqrt(math.pi * tau * float(T0.max()) / (6 * _FILTER_TAIL_TOLERANCE)))
-    n = fft.next_fast_len(math.ceil(length / dt) + 16, real=True)
-    n += n % 2  # even length: a clean Nyquist line
-    return dt, n, lead
-
-
-# Memory bound of one batch (complex values in the frequency domain).
-_BATCH_VALUES = 4_000_000
-
-
-def _solve_fft(
-    response: Callable[[FloatArray], ComplexArray],
-    H: FloatArray,
-    w: FloatArray,
-    U: float,
-    a: float,
-    c: float,
-    dt: float,
-    n: int,
-    lead: float,
-    n_hist: int,
-) -> tuple[FloatArray, FloatArray]:
-    """y(t) for every H by one inverse real FFT (in batches bounded in memory)."""
-    omega = 2 * np.pi * fft.rfftfreq(n, dt)
-    # the 2×2 solve is singular at ω = 0 when a mode is a free integrator; the DC line is
-    # taken at ω = 1e-9 of the line spacing, far below any frequency of the airplane
-    om = omega.copy()
-    om[0] = omega[1] * 1e-9
-    Hy = response(om) * attenuation_filter(om, a, c, U)
-    Hy /= dt  # irfft(X)/1 = (1/(n dt)) Σ X_k e^{iω_k t}: lines of a continuous FT over dt
-    y = np.empty((H.size, n))
-    rows = max(1, _BATCH_VALUES // omega.size)
-    for s in range(0, H.size, rows):
-        W = gust_spectrum(omega, H[s : s + rows, None], U, w[s : s + rows, None], lead)
-        W *= Hy
-        y[s : s + rows] = fft.irfft(W, n, axis=-1)
-    u = np.empty((n_hist, n))
-    if n_hist:
-        Wh = gust_spectrum(omega, H[-n_hist:, None], U, w[-n_hist:, None], lead)
-        u[:] = fft.irfft(Wh * (attenuation_filter(omega, a, c, U) / dt), n, axis=-1)
-    return y, u
-
-
-def _solve_time(
-    system: StateSpace,
-    H: FloatArray,
-    w: FloatArray,
-    U: float,
-    a: float,
-    c: float,
-    dt: float,
-    n: int,
-    lead: float,
-    n_hist: int,
-) -> tuple[FloatArray, FloatArray]:
-    """y(t) for every H by first-order-hold integration of the state space."""
-    t = np.arange(n) * dt - lead
-    y = np.empty((H.size, n))
-    u = np.empty((H.size, n))
-    rows = max(1, _BATCH_VALUES // n)
-    filt = attenuation_filter(2 * np.pi * fft.rfftfreq(n, dt), a, c, U) if a > 0 else None
-    for s in range(0, H.size, rows):
-        g = one_minus_cosine_gust(U * t[None, :], H[s : s + rows, None], w[s : s + rows, None])
-        if filt is not None:  # zero-phase filter on the periodic record
-            g = fft.irfft(fft.rfft(g, axis=-1) * filt, n, axis=-1)
-        u[s : s + rows] = g
-        # two periods: the first brings the periodic response to its steady state
-        y[s : s + rows] = simulate(system, np.concatenate([g, g], axis=-1), dt)[..., n:]
-    return y, u[H.size - n_hist :]
-
-
-def _extremes(y: FloatArray, dt: float) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
-    """Maximum and minimum of each row with their times, refined by a parabola."""
-
-    def refine(idx: NDArray[np.intp]) -> tuple[FloatArray, FloatArray]:
-        n = y.shape[1]
-        rows = np.arange(y.shape[0])
-        ym, y0, yp = y[rows, (idx - 1) % n], y[rows, idx], y[rows, (idx + 1) % n]
-        curv = ym - 2 * y0 + yp
-        ok = curv != 0
-        shift = np.where(ok, 0.5 * (ym - yp) / np.where(ok, curv, 1.0), 0.0)
-        shift = np.clip(shift, -0.5, 0.5)
-        return y0 - 0.25 * (ym - yp) * shift, (idx + shift) * dt
-
-    pmax, tmax = refine(np.argmax(y, axis=1))
-    pmin, tmin = refine(np.argmin(y, axis=1))
-    return pmax, tmax, pmin, tmin
 
 
 def _history(
@@ -1135,6 +1021,636 @@ def _frozen(x: ArrayLike) -> FloatArray:
     arr = np.array(x, dtype=float)
     arr.setflags(write=False)
     return arr
+
+
+# --------------------------------------------------------------------------------------
+# The engine: one plane at many conditions (a single case is one condition)
+# --------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class _Settings:
+    """Numerical settings of the record (see :func:`longitudinal_gust_response`)."""
+
+    samples_per_gust: int = 128
+    decay_tolerance: float = 1e-7
+    min_record_s: float = 0.0
+
+    def __post_init__(self) -> None:
+        if self.samples_per_gust < 16:
+            raise ValueError("samples_per_gust must be >= 16")
+        if not 0 < self.decay_tolerance < 1:
+            raise ValueError("decay_tolerance must be in (0, 1)")
+
+
+@dataclass(frozen=True)
+class _PlaneModel:
+    """One plane of the rigid airplane at k conditions; every array has shape (k,).
+
+    ``params`` are the inputs of the plane's frequency response (the 2×2 solution of
+    :mod:`gustreport.core.verification`), ``system`` its state space as stacks of
+    matrices; ``sigma`` the slowest decay rate of the poles the gust excites and the
+    output sees (≤ 0: a mode that does not decay, whose pole is ``slowest_pole``),
+    ``fastest`` the largest pole magnitude, ``tuned_H_m`` the tuned gradients πU/|p| of
+    the oscillatory poles (k, 2), NaN where there is none.
+    """
+
+    plane: str
+    quantity: str
+    unit: str
+    U: FloatArray
+    rho: FloatArray
+    c: float
+    a: float
+    params: dict[str, FloatArray | None]
+    system: StateSpace
+    sigma: FloatArray
+    slowest_pole: ComplexArray
+    fastest: FloatArray
+    tuned_H_m: FloatArray
+
+    @property
+    def size(self) -> int:
+        return int(self.U.size)
+
+    def take(self, idx: NDArray[np.intp]) -> _PlaneModel:
+        """The model at the conditions ``idx``."""
+        s = self.system
+        return _PlaneModel(
+            self.plane, self.quantity, self.unit, self.U[idx], self.rho[idx], self.c, self.a,
+            {k: None if v is None else v[idx] for k, v in self.params.items()},
+            StateSpace(s.A[idx], s.B[idx], s.C[idx], s.D[idx]),
+            self.sigma[idx], self.slowest_pole[idx], self.fastest[idx], self.tuned_H_m[idx],
+        )  # fmt: skip
+
+    def frequency_response(self, omega: FloatArray, idx: NDArray[np.intp]) -> ComplexArray:
+        """Response per unit gust, quasi-steady (φ = 1), at ``omega`` (j, lines) of the
+        conditions ``idx`` (j,): Δn [g per m/s] or Y_VT [N per m/s]."""
+        p = {k: None if v is None else v[idx, None] for k, v in self.params.items()}
+        U = self.U[idx, None]
+        if self.plane == "longitudinal":
+            d = LongitudinalDerivatives(p["Z_w"], p["M_w"], p["M_wdot"], p["M_q"])  # type: ignore[arg-type]
+            return longitudinal_frequency_response(
+                omega,
+                d,
+                U,
+                Z_w_gust=p["Z_w_gust"],
+                M_w_gust=p["M_w_gust"],  # type: ignore[arg-type]
+            )["delta_n"]
+        d_lat = LateralDerivatives(p["Y_v"], p["N_v"], p["N_r"])  # type: ignore[arg-type]
+        return lateral_frequency_response(
+            omega, d_lat, U, p["q"], p["S"], p["b"], p["CY_beta_vt"], p["CY_r_vt"],  # type: ignore[arg-type]
+            Y_v_gust=p["Y_v_gust"], N_v_gust=p["N_v_gust"],  # type: ignore[arg-type]
+        )["Y_vt"]  # fmt: skip
+
+
+def _conditions(size: int = 1, **values: ArrayLike | None) -> dict[str, FloatArray | None]:
+    """The values as float arrays of one shape (k,), k at least ``size``, scalars
+    repeated; None stays None."""
+    given = {k: np.atleast_1d(np.asarray(v, dtype=float)) for k, v in values.items()
+             if v is not None}  # fmt: skip
+    shape = np.broadcast_shapes((size,), *(v.shape for v in given.values()))
+    if len(shape) != 1:
+        raise ValueError(f"condition values must be numbers or one-dimensional arrays, got {shape}")
+    return {k: None if v is None else np.broadcast_to(given[k], shape).copy()
+            for k, v in values.items()}  # fmt: skip
+
+
+def _check_flight(U: FloatArray, rho: FloatArray, c: float, a: float) -> None:
+    for name, value in (("U", U), ("rho", rho), ("c", c)):
+        if not np.all(np.isfinite(value) & (np.asarray(value) > 0)):
+            raise ValueError(f"{name} must be finite and > 0, got {value!r}")
+    if not (math.isfinite(a) and a >= 0):
+        raise ValueError(f"a must be finite and >= 0, got {a!r}")
+
+
+def _longitudinal_model(
+    d: LongitudinalDerivatives,
+    U: ArrayLike,
+    rho: ArrayLike,
+    c: float,
+    a: float,
+    Z_w_gust: ArrayLike | None = None,
+    M_w_gust: ArrayLike | None = None,
+    size: int = 1,
+) -> _PlaneModel:
+    """The plunge-pitch plane (Eq. 5, output Δn) at each condition."""
+    p = _conditions(
+        size, Z_w=d.Z_w, M_w=d.M_w, M_wdot=d.M_wdot, M_q=d.M_q, U=U, rho=rho,
+        Z_w_gust=Z_w_gust, M_w_gust=M_w_gust,
+    )  # fmt: skip
+    U_, rho_ = p.pop("U"), p.pop("rho")
+    assert U_ is not None and rho_ is not None
+    _check_flight(U_, rho_, c, a)
+    lon = LongitudinalDerivatives(p["Z_w"], p["M_w"], p["M_wdot"], p["M_q"])  # type: ignore[arg-type]
+    system = longitudinal_state_space(
+        lon,
+        U_,
+        Z_w_gust=p["Z_w_gust"],
+        M_w_gust=p["M_w_gust"],  # type: ignore[arg-type]
+    )
+    return _model("longitudinal", "delta_n", "g", U_, rho_, c, a, p, system)
+
+
+def _lateral_model(
+    d: LateralDerivatives,
+    U: ArrayLike,
+    rho: ArrayLike,
+    c: float,
+    a: float,
+    q: ArrayLike,
+    S: float,
+    b: float,
+    CY_beta_vt: float,
+    CY_r_vt: float,
+    Y_v_gust: ArrayLike | None = None,
+    N_v_gust: ArrayLike | None = None,
+    size: int = 1,
+) -> _PlaneModel:
+    """The flat-yaw plane (Eqs. 13, 14, output Y_VT) at each condition."""
+    p = _conditions(
+        size, Y_v=d.Y_v, N_v=d.N_v, N_r=d.N_r, U=U, rho=rho, q=q, S=S, b=b, CY_beta_vt=CY_beta_vt,
+        CY_r_vt=CY_r_vt, Y_v_gust=Y_v_gust, N_v_gust=N_v_gust,
+    )  # fmt: skip
+    U_, rho_ = p.pop("U"), p.pop("rho")
+    assert U_ is not None and rho_ is not None
+    _check_flight(U_, rho_, c, a)
+    lat = LateralDerivatives(p["Y_v"], p["N_v"], p["N_r"])  # type: ignore[arg-type]
+    system = lateral_state_space(
+        lat, U_, p["q"], p["S"], p["b"], p["CY_beta_vt"], p["CY_r_vt"],  # type: ignore[arg-type]
+        Y_v_gust=p["Y_v_gust"], N_v_gust=p["N_v_gust"],  # type: ignore[arg-type]
+    )  # fmt: skip
+    return _model("lateral", "Y_vt", "N", U_, rho_, c, a, p, system)
+
+
+def _model(
+    plane: str,
+    quantity: str,
+    unit: str,
+    U: FloatArray,
+    rho: FloatArray,
+    c: float,
+    a: float,
+    params: dict[str, FloatArray | None],
+    system: StateSpace,
+) -> _PlaneModel:
+    with np.errstate(all="ignore"):  # non-finite derivatives: NaN rates, refused below
+        sigma, slowest = _decay_rates(system)
+        poles = np.linalg.eigvals(np.where(np.isfinite(system.A), system.A, 0.0))
+        fastest = np.max(np.abs(poles), axis=-1, initial=0.0)
+        # H = πU/|p| tunes a mode: half the gust lasts half its natural period
+        tuned = np.where(poles.imag > 0, np.pi * U[:, None] / np.abs(poles), np.nan)
+    return _PlaneModel(
+        plane, quantity, unit, U, rho, c, a, params, system, sigma, slowest, fastest, tuned
+    )
+
+
+def _require_decay(model: _PlaneModel) -> None:
+    """The single run's refusal of a mode whose response to a gust does not decay."""
+    for rate, pole in zip(model.sigma, model.slowest_pole, strict=True):
+        if not rate > 0:
+            raise ValueError(
+                f"the mode with pole {pole:.4g} 1/s is not damped: the response to a "
+                "single gust does not decay"
+            )
+
+
+def _decay_rates(system: StateSpace) -> tuple[FloatArray, ComplexArray]:
+    """Slowest decay rate [1/s] of the poles the gust excites and the output sees, for a
+    stack of two-state systems; and that pole (rate ≤ 0: not damped; inf: no pole left,
+    a pure gain whose response is the filtered gust itself).
+
+    Poles: the eigenvalues of A. Zeros: the roots of the numerator of
+    G(s) = C(sI − A)⁻¹B + D, D s² + (CB − D tr A) s + (D det A + k0) with
+    k0 = c1(a12 b2 − a22 b1) + c2(a21 b1 − a11 b2) (the numerator scipy.signal.ss2tf
+    forms, leading coefficients below 1e-14 dropped as scipy.signal.normalize does).
+    A pole within 1e-6 (relative) of a zero is cancelled, one pole per zero: with the
+    pitch locked (M terms zero) the pitch-rate pole at 0 is neither excited nor seen.
+    """
+    A, B, C, D = system.A, system.B, system.C, system.D
+    k = A.shape[:-2]
+    poles = np.linalg.eigvals(np.where(np.isfinite(A), A, 0.0))
+    a11, a12, a21, a22 = A[..., 0, 0], A[..., 0, 1], A[..., 1, 0], A[..., 1, 1]
+    b1, b2, c1, c2, d = B[..., 0, 0], B[..., 1, 0], C[..., 0, 0], C[..., 0, 1], D[..., 0, 0]
+    n2 = d
+    n1 = c1 * b1 + c2 * b2 - d * (a11 + a22)
+    n0 = d * (a11 * a22 - a12 * a21) + c1 * (a12 * b2 - a22 * b1) + c2 * (a21 * b1 - a11 * b2)
+    quadratic = np.abs(n2) > 1e-14
+    linear = ~quadratic & (np.abs(n1) > 1e-14)
+    companion = np.zeros((*k, 2, 2))
+    safe = np.where(quadratic, n2, 1.0)
+    companion[..., 0, 0], companion[..., 0, 1] = -n1 / safe, -n0 / safe
+    companion[..., 1, 0] = 1.0
+    companion = np.where(np.isfinite(companion), companion, 0.0)
+    zeros = np.linalg.eigvals(companion).astype(complex)
+    zeros[~quadratic] = np.nan
+    zeros[linear, 0] = -n0[linear] / n1[linear]
+    alive = np.ones(poles.shape, dtype=bool)
+    tolerance = 1e-6 * np.maximum(1.0, np.abs(poles))
+    for z in np.moveaxis(zeros, -1, 0):  # each zero cancels at most one pole, the first
+        close = alive & (np.abs(poles - z[..., None]) <= tolerance)
+        first = close[..., 0]
+        alive[..., 0] &= ~first
+        alive[..., 1] &= ~(close[..., 1] & ~first)
+    rates = np.where(alive, -poles.real, np.inf)
+    j = np.argmin(rates, axis=-1)
+    rate = np.take_along_axis(rates, j[..., None], axis=-1)[..., 0]
+    pole = np.take_along_axis(poles, j[..., None], axis=-1)[..., 0]
+    bad = ~np.all(np.isfinite(A), axis=(-2, -1))
+    return np.where(bad, np.nan, rate), pole
+
+
+# Offset left by the Poisson-kernel tails of the neighbouring periods, relative to the gust.
+_FILTER_TAIL_TOLERANCE = 1e-5
+
+# Record lengths: 2^e × {8, 9, 10, 11, 12, 14, 15}/8 samples, even and fast for pocketfft
+# (factors 2, 3, 5, 7, 11). Steps of at most 17 % (10 to 12, 12 to 14) let the conditions
+# of an envelope share record lengths, so that one FFT call serves many of them, while
+# costing at most 17 % more samples than the length needed (6 % on average).
+_FFT_SIZES = np.unique([f << e for e in range(1, 48) for f in (8, 9, 10, 11, 12, 14, 15)])
+
+
+def _fft_sizes(samples: ArrayLike) -> NDArray[np.int64]:
+    """The record length [samples] of at least ``samples`` (see ``_FFT_SIZES``).
+
+    >>> _fft_sizes([1, 17, 4097]).tolist()
+    [16, 18, 4608]
+    """
+    return _FFT_SIZES[np.searchsorted(_FFT_SIZES, np.asarray(samples), side="left")]
+
+
+@dataclass(frozen=True)
+class _Records:
+    """The periodic record of each condition: time step [s], samples, gust start [s];
+    ``kept``: (condition, column) → (y, filtered gust) of the rows asked for."""
+
+    dt: FloatArray
+    n: NDArray[np.int64]
+    lead: FloatArray
+    kept: dict[tuple[int, int], tuple[FloatArray, FloatArray]]
+
+
+def _records(
+    H: FloatArray, model: _PlaneModel, settings: _Settings
+) -> tuple[FloatArray, NDArray[np.int64], FloatArray]:
+    """Time step, number of samples and gust start time of each condition's record (its
+    gradients ``H``, one row per condition, NaN padding).
+
+    dt: ``samples_per_gust`` steps over the shortest gust 2H/U, and at least 64 steps per
+    radian of the fastest pole. Length: the gust start ``lead`` (room for the filter's
+    precursor), the longest gust, and ln(1/``decay_tolerance``)/σ for the slowest decay;
+    and at least (π τ T0/(6 ε))^½, τ = a c̄/(4U), ε = 1e-5: the zero-phase filter's
+    kernel τ/(π(τ² + t²)) decays only as 1/t², and the periodic record adds the tails of
+    all other periods, an offset of about (w_g T0/2)·πτ/(3T²) in the filtered gust.
+    """
+    valid = np.isfinite(H)
+    T0 = 2 * np.where(valid, H, 1.0) / model.U[:, None]
+    T0_min = np.min(np.where(valid, T0, np.inf), axis=1)
+    T0_max = np.max(np.where(valid, T0, -np.inf), axis=1)
+    fastest, sigma = model.fastest, model.sigma
+    dt = T0_min / settings.samples_per_gust
+    dt = np.where(fastest > 0, np.minimum(dt, 1.0 / (64.0 * np.where(fastest > 0, fastest, 1))), dt)
+    finite = np.isfinite(sigma) & (sigma > 0)
+    decay = np.where(finite, math.log(1 / settings.decay_tolerance) / np.where(finite, sigma, 1), 0)
+    lead = 0.25 * T0_max + 0.05 * decay
+    tau = model.a * model.c / (4 * model.U)
+    length = np.maximum(
+        lead + T0_max + decay, np.sqrt(math.pi * tau * T0_max / (6 * _FILTER_TAIL_TOLERANCE))
+    )
+    n = _fft_sizes(np.ceil(length / dt) + 16)
+    short = n * dt < settings.min_record_s
+    if short.any():
+        n = np.where(short, _fft_sizes(np.ceil(settings.min_record_s / dt)), n)
+    return dt, n, lead
+
+
+@dataclass(frozen=True)
+class _Peaks:
+    """Extremes of one plane's response per (condition, gradient): arrays (k, m) indexed
+    like ``H`` (NaN where H is NaN or the condition is not computed), with the finest
+    time step and the longest record [s] of each condition's solves."""
+
+    H: FloatArray
+    U_ds: FloatArray
+    w: FloatArray  # peak true gust velocity [m/s TAS]
+    peak_max: FloatArray
+    time_max: FloatArray
+    peak_min: FloatArray
+    time_min: FloatArray
+    dt_min: FloatArray
+    record_max: FloatArray
+
+    @property
+    def peak_abs(self) -> FloatArray:
+        """The design magnitude per H, both gust signs."""
+        return np.maximum(np.abs(self.peak_max), np.abs(self.peak_min))
+
+    def critical(self) -> tuple[NDArray[np.intp], FloatArray, FloatArray]:
+        """(index, H, value) of the largest peak of each condition (the first of equal
+        ones; NaN for a condition without values)."""
+        peak = self.peak_abs
+        peak = np.where(np.isfinite(peak), peak, -np.inf)
+        i = np.argmax(peak, axis=1)
+        rows = np.arange(peak.shape[0])
+        found = np.isfinite(peak[rows, i])
+        return i, np.where(found, self.H[rows, i], np.nan), np.where(found, peak[rows, i], np.nan)
+
+
+_PEAK_FIELDS = ("H", "U_ds", "w", "peak_max", "time_max", "peak_min", "time_min")
+
+# Frequency lines (complex values) evaluated at once: bounds the memory of a batch to
+# about 80 bytes per line, 80 MB, whatever the number of conditions and gradients.
+_BATCH_VALUES = 1_000_000
+
+
+def _peaks(
+    model: _PlaneModel,
+    H: FloatArray,
+    U_ds: FloatArray,
+    settings: _Settings,
+    keep: NDArray[np.bool_] | None = None,
+) -> tuple[_Peaks, _Records]:
+    """Peaks of the responses to 1−cos gusts of gradients ``H`` and design velocities
+    ``U_ds`` [m/s EAS] (one row per condition of ``model``, NaN padding), by FFT.
+
+    Each condition has its periodic record (:func:`_records`); the (condition, gradient)
+    pairs are sorted by record length and solved in batches of at most ``_BATCH_VALUES``
+    frequency lines: one 2×2 frequency response per condition, the gust spectra of all
+    its gradients, one batched inverse real FFT, the extremes of each row. A condition's
+    values do not depend on the others in its batch. The rows of ``keep`` also return
+    their records (y and the filtered gust, for histories). A condition whose response
+    does not decay (σ ≤ 0) is not computed (NaN).
+    """
+    k, m = H.shape
+    w = U_ds * np.sqrt(RHO0 / model.rho)[:, None]
+    dt, n, lead = _records(H, model, settings)
+    out = {
+        name: np.full((k, m), np.nan) for name in ("peak_max", "time_max", "peak_min", "time_min")
+    }
+    kept: dict[tuple[int, int], tuple[FloatArray, FloatArray]] = {}
+    rc, rj = np.nonzero(np.isfinite(H) & (model.sigma > 0)[:, None])  # condition-major
+    order = np.argsort(n[rc], kind="stable")
+    rc, rj = rc[order], rj[order]
+    sizes = n[rc]
+    starts = np.flatnonzero(np.r_[True, sizes[1:] != sizes[:-1]]) if sizes.size else sizes
+    for start, stop in zip(starts, [*starts[1:], sizes.size], strict=True):
+        size = int(sizes[start])
+        for s, e in _batches(rc, start, stop, max(1, _BATCH_VALUES // (size // 2 + 1))):
+            c, j = rc[s:e], rj[s:e]
+            rows = keep[c, j] if keep is not None else np.zeros(c.size, dtype=bool)
+            y, records = _solve_batch(model, c, H[c, j], w[c, j], dt, lead, size, rows)
+            pmax, tmax, pmin, tmin = _extremes(y, dt[c])
+            out["peak_max"][c, j], out["peak_min"][c, j] = pmax, pmin
+            out["time_max"][c, j], out["time_min"][c, j] = tmax - lead[c], tmin - lead[c]
+            for r, u in zip(np.flatnonzero(rows), records, strict=True):
+                kept[(int(c[r]), int(j[r]))] = (y[r].copy(), u)
+    peaks = _Peaks(H, U_ds, w, **out, dt_min=dt, record_max=n * dt)
+    return peaks, _Records(dt, n, lead, kept)
+
+
+def _batches(
+    conditions: NDArray[np.intp], start: int, stop: int, limit: int
+) -> Iterator[tuple[int, int]]:
+    """Consecutive ranges of rows ``start`` to ``stop`` of at most ``limit`` rows, ending
+    where a condition ends (each condition's frequency response is then computed once),
+    except for a condition of more than ``limit`` rows, which is split."""
+    firsts = start + np.flatnonzero(
+        np.r_[True, conditions[start + 1 : stop] != conditions[start : stop - 1]]
+    )
+    s = start
+    while s < stop:
+        e = min(s + limit, stop)
+        if e < stop:
+            ends = firsts[(firsts > s) & (firsts <= e)]
+            e = int(ends[-1]) if ends.size else e
+        yield s, e
+        s = e
+
+
+def _solve_batch(
+    model: _PlaneModel,
+    c: NDArray[np.intp],
+    H: FloatArray,
+    w: FloatArray,
+    dt: FloatArray,
+    lead: FloatArray,
+    size: int,
+    keep: NDArray[np.bool_],
+) -> tuple[FloatArray, list[FloatArray]]:
+    """y(t) of the rows (conditions ``c``, gradients ``H``, true gusts ``w``) of one
+    record length: Y = W φ H_y at the lines ω_k = 2πk/(n dt), one inverse real FFT.
+
+    W is split into a factor of the gust (:func:`_gust_lines`) and i e^{−iω·lead} (the
+    gust start), which goes with φ H_y/dt into one factor per condition. Returns y and,
+    for the ``keep`` rows, the filtered gust φ∗w_g.
+    """
+    lines = size // 2 + 1
+    conds, inv = np.unique(c, return_inverse=True)
+    val = 1.0 / (size * dt[conds])  # as scipy.fft.rfftfreq
+    omega = 2 * np.pi * (np.arange(lines) * val[:, None])
+    # the 2×2 solve is singular at ω = 0 when a mode is a free integrator; the DC line is
+    # taken at ω = 1e-9 of the line spacing, far below any frequency of the airplane
+    om = omega.copy()
+    om[:, 0] = omega[:, 1] * 1e-9
+    U = model.U[conds, None]
+    start = _powers(omega[:, 1] * lead[conds], lines)
+    start *= 1j
+    factor = model.frequency_response(om, conds) * attenuation_filter(om, model.a, model.c, U)
+    factor *= start
+    factor /= dt[conds, None]  # irfft(X) = (1/(n dt)) Σ X_k e^{iω_k t}: lines of a continuous FT
+    W = _gust_lines(omega[inv, 1] * H / model.U[c], w * (H / model.U[c]), lines)
+    gusts = []
+    if keep.any():  # the filtered gust itself
+        filt = start * (attenuation_filter(omega, model.a, model.c, U) / dt[conds, None])
+        rows = np.flatnonzero(keep)
+        gusts = list(fft.irfft(W[rows] * filt[inv[rows]], size, axis=-1))
+    W *= factor[inv]
+    return fft.irfft(W, size, axis=-1), gusts
+
+
+def _gust_lines(theta: FloatArray, scale: FloatArray, lines: int) -> ComplexArray:
+    r"""The 1−cos gust's Fourier transform, without its start delay and divided by i, at
+    the lines k = 0 … lines−1 of a record, one row per gust: :func:`gust_spectrum` at
+    ω_k = kΔω is i e^{−iω_k·delay} times
+
+    .. math::
+
+        rac{W_k}{i} = rac{A H}{U}\,rac{e^{-ix}\sin x}{i\,x(1 - x^2/\pi^2)}
+            = rac{A H}{2U}\,rac{e^{-2ix} - 1}{x(1 - x^2/\pi^2)}, \qquad x = k	heta,
+
+    θ = ΔωH/U, ``scale`` = A H/U; e^{−2ikθ} as products of two short tables of powers
+    (a complex product per line instead of three transcendental functions; the test
+    compares with :func:`gust_spectrum`). At the removable singularities x = 0 and x = π
+    the values of :func:`gust_spectrum`, A H/U e^{−ix} times 1 and ½, divided by i.
+    """
+    den = theta[:, None] * np.arange(lines)  # x
+    x2 = np.square(den)
+    x2 *= -1.0 / np.pi**2
+    x2 += 1.0
+    den *= x2  # x (1 − x²/π²)
+    del x2
+    W = _powers(2.0 * theta, lines)
+    W -= 1.0
+    with np.errstate(divide="ignore", invalid="ignore"):  # the singular lines, set below
+        np.divide((0.5 * scale)[:, None], den, out=den)
+        W *= den
+    # only the lines next to x = 0 and x = π can be singular
+    near_pi = np.floor(np.pi / theta).astype(np.int64)
+    cand = np.stack([np.zeros_like(near_pi), np.ones_like(near_pi), near_pi, near_pi + 1], 1)
+    cand = np.clip(cand, 0, lines - 1)
+    r = np.broadcast_to(np.arange(theta.size)[:, None], cand.shape)
+    xs = theta[:, None] * cand
+    small = np.abs(xs * (1.0 - (xs / np.pi) ** 2)) < 1e-9 * np.maximum(1.0, np.abs(xs))
+    ratio = np.where(np.abs(xs[small]) < 1.0, 1.0, 0.5)
+    W[r[small], cand[small]] = -1j * scale[r[small]] * ratio * np.exp(-1j * xs[small])
+    return W
+
+
+def _powers(phase: FloatArray, count: int, block: int = 128) -> ComplexArray:
+    """e^{−ik·phase} for k = 0 … count−1, one row per phase: e^{−imBφ}·e^{−ijφ} (k = mB + j)
+    from two short tables of complex exponentials, accurate to a few units of rounding
+    of the phase kφ itself (as a direct evaluation)."""
+    blocks = -(-count // block)
+    small = np.exp(-1j * (phase[:, None] * np.arange(block)))
+    big = np.exp(-1j * (phase[:, None] * (np.arange(blocks) * block)))
+    out = np.empty((phase.size, blocks, block), dtype=complex)
+    np.multiply(big[:, :, None], small[:, None, :], out=out)
+    return out.reshape(phase.size, blocks * block)[:, :count]
+
+
+def _extremes(
+    y: FloatArray, dt: FloatArray | float
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    """Maximum and minimum of each row with their times, refined by a parabola (``dt``
+    the time step of each row)."""
+
+    def refine(idx: NDArray[np.intp]) -> tuple[FloatArray, FloatArray]:
+        n = y.shape[1]
+        rows = np.arange(y.shape[0])
+        ym, y0, yp = y[rows, (idx - 1) % n], y[rows, idx], y[rows, (idx + 1) % n]
+        curv = ym - 2 * y0 + yp
+        ok = curv != 0
+        shift = np.where(ok, 0.5 * (ym - yp) / np.where(ok, curv, 1.0), 0.0)
+        shift = np.clip(shift, -0.5, 0.5)
+        return y0 - 0.25 * (ym - yp) * shift, (idx + shift) * dt
+
+    pmax, tmax = refine(np.argmax(y, axis=1))
+    pmin, tmin = refine(np.argmin(y, axis=1))
+    return pmax, tmax, pmin, tmin
+
+
+def _peaks_by_integration(
+    model: _PlaneModel,
+    H: FloatArray,
+    U_ds: FloatArray,
+    settings: _Settings,
+    keep: NDArray[np.bool_],
+) -> tuple[_Peaks, _Records]:
+    """:func:`_peaks` by first-order-hold integration of the state space instead of the
+    FFT (the independent check; one condition)."""
+    dt, n, lead = _records(H, model, settings)
+    s = model.system
+    system = StateSpace(s.A[0], s.B[0], s.C[0], s.D[0])
+    w = U_ds * np.sqrt(RHO0 / model.rho)[:, None]
+    U, size, step = float(model.U[0]), int(n[0]), float(dt[0])
+    y, u = _solve_time(system, H[0], w[0], U, model.a, model.c, step, size, float(lead[0]))
+    pmax, tmax, pmin, tmin = _extremes(y, step)
+    rows = np.flatnonzero(keep[0])
+    kept = {(0, int(r)): (y[r], u[r]) for r in rows}
+    peaks = _Peaks(
+        H, U_ds, w, pmax[None], (tmax - lead[0])[None], pmin[None], (tmin - lead[0])[None],
+        dt_min=dt, record_max=n * dt,
+    )  # fmt: skip
+    return peaks, _Records(dt, n, lead, kept)
+
+
+def _solve_time(
+    system: StateSpace,
+    H: FloatArray,
+    w: FloatArray,
+    U: float,
+    a: float,
+    c: float,
+    dt: float,
+    n: int,
+    lead: float,
+) -> tuple[FloatArray, FloatArray]:
+    """y(t) and the filtered gust for every H by first-order-hold integration."""
+    t = np.arange(n) * dt - lead
+    y = np.empty((H.size, n))
+    u = np.empty((H.size, n))
+    rows = max(1, 4 * _BATCH_VALUES // n)
+    filt = attenuation_filter(2 * np.pi * fft.rfftfreq(n, dt), a, c, U) if a > 0 else None
+    for s in range(0, H.size, rows):
+        g = one_minus_cosine_gust(U * t[None, :], H[s : s + rows, None], w[s : s + rows, None])
+        if filt is not None:  # zero-phase filter on the periodic record
+            g = fft.irfft(fft.rfft(g, axis=-1) * filt, n, axis=-1)
+        u[s : s + rows] = g
+        # two periods: the first brings the periodic response to its steady state
+        y[s : s + rows] = simulate(system, np.concatenate([g, g], axis=-1), dt)[..., n:]
+    return y, u
+
+
+def _search(
+    solve: Callable[[FloatArray, NDArray[np.intp]], _Peaks],
+    grid: FloatArray,
+    refine: bool,
+    passes: int = 2,
+    points: int = 9,
+) -> _Peaks:
+    """Evaluate the grids (one row per condition), then refine around each interior
+    maximum ``passes`` times by ``points`` gradients between its neighbours; a condition
+    whose maximum is at an end of its grid, or whose new gradients were all evaluated
+    already (to rounding), stops refining. ``solve(H, rows)`` gives the peaks at the
+    gradients ``H`` of the conditions ``rows``."""
+    merged = solve(grid, np.arange(grid.shape[0]))
+    if not refine:
+        return merged
+    active = np.ones(grid.shape[0], dtype=bool)
+    for _ in range(passes):
+        i, _H, _value = merged.critical()
+        count = np.isfinite(merged.H).sum(axis=1)
+        active &= (i > 0) & (i < count - 1) & np.isfinite(_value)
+        rows = np.flatnonzero(active)
+        if not rows.size:
+            break
+        r_i = i[rows]
+        H_new = np.geomspace(merged.H[rows, r_i - 1], merged.H[rows, r_i + 1], points + 2, axis=1)[
+            :, 1:-1
+        ]
+        # leave out gradients already evaluated (to rounding: a second pass can land on
+        # the first pass's points up to the last bits)
+        seen = np.isclose(H_new[:, :, None], merged.H[rows][:, None, :], rtol=1e-9, atol=0.0)
+        H_new = np.sort(np.where(seen.any(axis=2), np.nan, H_new), axis=1)
+        fresh = np.isfinite(H_new).any(axis=1)
+        active[rows[~fresh]] = False
+        rows, H_new = rows[fresh], H_new[fresh]
+        if not rows.size:
+            break
+        H_new = H_new[:, : int(np.isfinite(H_new).sum(axis=1).max())]
+        merged = _merge(merged, solve(H_new, rows), rows)
+    return merged
+
+
+def _merge(a: _Peaks, b: _Peaks, rows: NDArray[np.intp]) -> _Peaks:
+    """The union of two evaluations (``b`` of the conditions ``rows``), each row sorted
+    by H (stable: of equal gradients the earlier evaluation first), NaN last."""
+    k, ma = a.H.shape
+
+    def joined(x: FloatArray, y: FloatArray) -> FloatArray:
+        out = np.full((k, ma + y.shape[1]), np.nan)
+        out[:, :ma] = x
+        out[rows, ma:] = y
+        return out
+
+    cat = {name: joined(getattr(a, name), getattr(b, name)) for name in _PEAK_FIELDS}
+    order = np.argsort(cat["H"], axis=1, kind="stable")
+    width = int(np.isfinite(cat["H"]).sum(axis=1).max())
+    cat = {name: np.take_along_axis(v, order, axis=1)[:, :width] for name, v in cat.items()}
+    dt_min, record_max = a.dt_min.copy(), a.record_max.copy()
+    dt_min[rows] = np.minimum(dt_min[rows], b.dt_min)
+    record_max[rows] = np.maximum(record_max[rows], b.record_max)
+    return _Peaks(**cat, dt_min=dt_min, record_max=record_max)
 
 
 # --------------------------------------------------------------------------------------
@@ -1217,7 +1733,9 @@ def tuned_gust_response(
     ``H_range_m`` with clusters at the tuned gradients πU/|p| of each plane's modes. With
     ``refine`` the maximum of each plane is refined twice by 9 extra gradients between
     the neighbours of the current maximum (when it is not at an end of the range), which
-    brings the critical value to about 1e-6 relative of the continuous maximum.
+    brings the critical value to about 1e-6 relative of the continuous maximum. The same
+    search as :func:`tuned_gust_design_values` for many conditions, which gives the same
+    values.
 
     Parameters
     ----------
@@ -1258,41 +1776,48 @@ def tuned_gust_response(
     TunedGustResult
     """
     lo, hi = H_range_m
+    if lat is not None and (CY_beta_vt is None or CY_r_vt is None):
+        raise ValueError("the lateral plane needs CY_beta_vt and CY_r_vt")
+    models = [_longitudinal_model(lon, U, rho, c, a_vertical, Z_w_gust, M_w_gust)]
+    if lat is not None:
+        models.append(
+            _lateral_model(
+                lat, U, rho, c, a_lateral, q, S, b, CY_beta_vt, CY_r_vt,  # type: ignore[arg-type]
+                Y_v_gust, N_v_gust,
+            )
+        )  # fmt: skip
+    for model in models:
+        _require_decay(model)
+    if H_m is None:
+        grid = gradient_grids(lo, hi, np.concatenate([m.tuned_H_m for m in models], axis=1))
+    else:
+        grid = np.sort(np.asarray(H_m, dtype=float).ravel())[None, :]
+    settings = _Settings(samples_per_gust, decay_tolerance)
 
     def U_ds(H: ArrayLike) -> FloatArray:
         return design_gust_velocity(U_ref_mps, F_g, H, H_reference_m, H_exponent)
 
-    def solve_lon(H: FloatArray, hist: Sequence[float] = ()) -> TunedGustPlaneResponse:
-        return longitudinal_gust_response(
-            lon, U, rho, c, a_vertical, H, U_ds(H), Z_w_gust=Z_w_gust, M_w_gust=M_w_gust,
-            method=method, history_H_m=hist, history_U_ds_mps=U_ds(hist) if len(hist) else None,
-            samples_per_gust=samples_per_gust, decay_tolerance=decay_tolerance,
-        )  # fmt: skip
+    def plane(model: _PlaneModel) -> TunedGustPlaneResponse:
+        histories: list[tuple[TunedGustHistory, ...]] = []  # of the first solve, the grid's
 
-    def solve_lat(H: FloatArray, hist: Sequence[float] = ()) -> TunedGustPlaneResponse:
-        return lateral_gust_response(
-            lat, U, rho, c, a_lateral, q, S, b, CY_beta_vt, CY_r_vt, H, U_ds(H),
-            Y_v_gust=Y_v_gust, N_v_gust=N_v_gust, method=method, history_H_m=hist,
-            history_U_ds_mps=U_ds(hist) if len(hist) else None,
-            samples_per_gust=samples_per_gust, decay_tolerance=decay_tolerance,
-        )  # fmt: skip
-
-    if lat is not None and (CY_beta_vt is None or CY_r_vt is None):
-        raise ValueError("the lateral plane needs CY_beta_vt and CY_r_vt")
-    if H_m is None:
-        tuned = _tuned_gradients(longitudinal_state_space(lon, U, Z_w_gust=Z_w_gust), U)
-        if lat is not None:
-            tuned += _tuned_gradients(
-                lateral_state_space(
-                    lat, U, q, S, b, CY_beta_vt, CY_r_vt, Y_v_gust=Y_v_gust, N_v_gust=N_v_gust
-                ),
-                U,
+        def solve(H: FloatArray, rows: NDArray[np.intp]) -> _Peaks:
+            row = H[0][np.isfinite(H[0])]
+            hist = () if histories else history_H_m
+            r = _plane_response(
+                model, row, U_ds(row), method, hist, U_ds(hist) if len(hist) else None, settings
             )
-        grid = gust_gradient_grid(lo, hi, tuned_H_m=tuned)
-    else:
-        grid = np.asarray(H_m, dtype=float)
-    longitudinal = _refined(solve_lon, grid, history_H_m, refine)
-    lateral = None if lat is None else _refined(solve_lat, grid, history_H_m, refine)
+            histories.append(r.histories)
+            return _Peaks(
+                r.H_m[None], r.U_ds_mps[None], r.gust_tas_mps[None], r.peak_max[None],
+                r.time_max_s[None], r.peak_min[None], r.time_min_s[None],
+                np.array([r.time_step_s]), np.array([r.record_s]),
+            )  # fmt: skip
+
+        merged = _search(solve, grid, refine)
+        return _plane_result(model, merged, method, histories[0])
+
+    longitudinal = plane(models[0])
+    lateral = plane(models[1]) if lat is not None else None
     dn = longitudinal.design_value
     return TunedGustResult(
         U_ref_mps=float(U_ref_mps),
@@ -1308,66 +1833,157 @@ def tuned_gust_response(
     )
 
 
-def _tuned_gradients(system: StateSpace, U: float) -> list[float]:
-    """πU/|p| for the oscillatory poles of a plane (one per conjugate pair)."""
-    poles = np.linalg.eigvals(system.A)
-    return [tuned_gradient(U, abs(p)) for p in poles if p.imag > 0]
-
-
-def _refined(
-    solve: Callable[..., TunedGustPlaneResponse],
-    grid: FloatArray,
-    history_H_m: Sequence[float],
-    refine: bool,
-    passes: int = 2,
-    points: int = 9,
+def _plane_result(
+    model: _PlaneModel, p: _Peaks, method: str, histories: tuple[TunedGustHistory, ...]
 ) -> TunedGustPlaneResponse:
-    """Evaluate the grid, then refine around an interior maximum ``passes`` times."""
-    base = solve(grid, history_H_m)
-    if not refine:
-        return base
-    parts = [base]
-    H_all = base.H_m
-    for _ in range(passes):
-        merged = _merge(parts)
-        i = merged.critical_index
-        if i == 0 or i == merged.H_m.size - 1:
-            break
-        H_new = np.geomspace(merged.H_m[i - 1], merged.H_m[i + 1], points + 2)[1:-1]
-        # leave out gradients already evaluated (to rounding: a second pass can land on
-        # the first pass's points up to the last bits)
-        seen = np.isclose(H_new[:, None], H_all[None, :], rtol=1e-9, atol=0.0).any(axis=1)
-        H_new = H_new[~seen]
-        if H_new.size == 0:
-            break
-        parts.append(solve(H_new))
-        H_all = np.concatenate([H_all, H_new])
-    return _merge(parts)
-
-
-def _merge(parts: list[TunedGustPlaneResponse]) -> TunedGustPlaneResponse:
-    """One response over the union of the gradients of several evaluations."""
-    if len(parts) == 1:
-        return parts[0]
-    names = (
-        "H_m", "U_ds_mps", "gust_tas_mps", "peak_max", "peak_min", "time_max_s",
-        "time_min_s", "peak_abs",
-    )  # fmt: skip
-    cat = {k: np.concatenate([getattr(p, k) for p in parts]) for k in names}
-    order = np.argsort(cat["H_m"], kind="stable")
-    cat = {k: _frozen(v[order]) for k, v in cat.items()}
-    i = int(np.argmax(cat["peak_abs"]))
-    first = parts[0]
+    """The searched peaks of one condition as a :class:`TunedGustPlaneResponse`."""
+    keep = np.isfinite(p.H[0])
+    peak_abs = p.peak_abs[0, keep]
+    i = int(np.argmax(peak_abs))
     return TunedGustPlaneResponse(
-        plane=first.plane,
-        quantity=first.quantity,
-        unit=first.unit,
-        method=first.method,
-        **cat,
+        plane=model.plane,
+        quantity=model.quantity,
+        unit=model.unit,
+        method=method,
+        H_m=_frozen(p.H[0, keep]),
+        U_ds_mps=_frozen(p.U_ds[0, keep]),
+        gust_tas_mps=_frozen(p.w[0, keep]),
+        peak_max=_frozen(p.peak_max[0, keep]),
+        peak_min=_frozen(p.peak_min[0, keep]),
+        time_max_s=_frozen(p.time_max[0, keep]),
+        time_min_s=_frozen(p.time_min[0, keep]),
+        peak_abs=_frozen(peak_abs),
         critical_index=i,
-        critical_H_m=float(cat["H_m"][i]),
-        design_value=float(cat["peak_abs"][i]),
-        time_step_s=min(p.time_step_s for p in parts),
-        record_s=max(p.record_s for p in parts),
-        histories=first.histories,
+        critical_H_m=float(p.H[0, keep][i]),
+        design_value=float(peak_abs[i]),
+        time_step_s=float(p.dt_min[0]),
+        record_s=float(p.record_max[0]),
+        histories=histories,
+    )
+
+
+@dataclass(frozen=True)
+class TunedGustDesignValues:
+    """Tuned discrete gust design values of many conditions (25.341(a)), one value per
+    condition in each array: NaN where the response cannot be computed (a mode that
+    does not decay, an input that is not finite).
+
+    Attributes
+    ----------
+    delta_n_max : numpy.ndarray
+        Largest |Δn| over H and both signs [g].
+    n_limit_pos, n_limit_neg : numpy.ndarray
+        1 ± Δn_max [g].
+    critical_H_longitudinal_m : numpy.ndarray
+        Gust gradient of Δn_max [m].
+    Y_vt_max_N : numpy.ndarray
+        Largest |Y_VT| over H and both signs [N].
+    critical_H_lateral_m : numpy.ndarray
+        Gust gradient of Y_VT,max [m].
+    gradients_longitudinal, gradients_lateral : numpy.ndarray
+        Number of gradients evaluated (the grid and its refinement).
+    """
+
+    delta_n_max: FloatArray
+    n_limit_pos: FloatArray
+    n_limit_neg: FloatArray
+    critical_H_longitudinal_m: FloatArray
+    Y_vt_max_N: FloatArray
+    critical_H_lateral_m: FloatArray
+    gradients_longitudinal: NDArray[np.int64]
+    gradients_lateral: NDArray[np.int64]
+
+
+def tuned_gust_design_values(
+    lon: LongitudinalDerivatives,
+    lat: LateralDerivatives,
+    *,
+    U: ArrayLike,
+    rho: ArrayLike,
+    c: float,
+    b: float,
+    q: ArrayLike,
+    S: float,
+    CY_beta_vt: float,
+    CY_r_vt: float,
+    a_vertical: float,
+    a_lateral: float,
+    U_ref_mps: ArrayLike,
+    F_g: ArrayLike,
+    H_range_m: tuple[float, float] = (H_MIN_FT * FT, H_MAX_FT * FT),
+    H_reference_m: float = H_REFERENCE_FT * FT,
+    H_exponent: float = 1.0 / 6.0,
+    Z_w_gust: ArrayLike | None = None,
+    M_w_gust: ArrayLike | None = None,
+    Y_v_gust: ArrayLike | None = None,
+    N_v_gust: ArrayLike | None = None,
+    refine: bool = True,
+    samples_per_gust: int = 128,
+    decay_tolerance: float = 1e-7,
+) -> TunedGustDesignValues:
+    """:func:`tuned_gust_response`'s design values at many conditions at once.
+
+    Every argument that varies between conditions may be an array of shape (k,): the
+    derivatives' fields, U, ρ, q, U_ref, F_g and the gust derivatives. The search is the
+    single case's (the same grid with its tuned clusters, the same refinement, the same
+    records: :func:`_peaks`), evaluated as arrays over conditions × H × frequency in
+    batches of bounded memory, so each condition's values equal those of
+    :func:`tuned_gust_response` for it alone (to the last bits of the FFT's rounding).
+
+    Returns
+    -------
+    TunedGustDesignValues
+        NaN for a condition whose response does not decay (:func:`tuned_gust_response`
+        says why).
+
+    >>> from gustreport.core.model import LateralDerivatives, LongitudinalDerivatives
+    >>> lon = LongitudinalDerivatives(np.array([-1.6, -1.7]), -0.05, -0.003, -2.4)
+    >>> lat = LateralDerivatives(-0.2, 0.01, -0.4)
+    >>> v = tuned_gust_design_values(
+    ...     lon, lat, U=120.0, rho=1.0, c=1.6, b=11.0, q=7200.0, S=16.0, CY_beta_vt=-0.3,
+    ...     CY_r_vt=0.2, a_vertical=0.6, a_lateral=0.8, U_ref_mps=17.07, F_g=1.0)
+    >>> bool(v.delta_n_max[1] > v.delta_n_max[0] > 0 and np.all(v.gradients_lateral >= 40))
+    True
+    """
+    varying = (*vars(lon).values(), *vars(lat).values(), U, rho, q, U_ref_mps, F_g,
+               Z_w_gust, M_w_gust, Y_v_gust, N_v_gust)  # fmt: skip
+    (k,) = np.broadcast_shapes((1,), *(np.shape(x) for x in varying if x is not None))
+    lon_model = _longitudinal_model(lon, U, rho, c, a_vertical, Z_w_gust, M_w_gust, k)
+    lat_model = _lateral_model(
+        lat, U, rho, c, a_lateral, q, S, b, CY_beta_vt, CY_r_vt, Y_v_gust, N_v_gust, k
+    )
+    U_ref = np.broadcast_to(np.asarray(U_ref_mps, dtype=float), (k,))
+    F = np.broadcast_to(np.asarray(F_g, dtype=float), (k,))
+    design_gust_velocity(U_ref, F, H_range_m[0])  # U_ref and F_g must be > 0
+    grid = gradient_grids(
+        *H_range_m, np.concatenate([lon_model.tuned_H_m, lat_model.tuned_H_m], axis=1)
+    )
+    settings = _Settings(samples_per_gust, decay_tolerance)
+
+    def search(model: _PlaneModel) -> tuple[FloatArray, FloatArray, NDArray[np.int64]]:
+        def solve(H: FloatArray, rows: NDArray[np.intp]) -> _Peaks:
+            valid = np.isfinite(H)
+            U_ds = np.full(H.shape, np.nan)
+            U_ds[valid] = design_gust_velocity(
+                np.broadcast_to(U_ref[rows, None], H.shape)[valid],
+                np.broadcast_to(F[rows, None], H.shape)[valid],
+                H[valid], H_reference_m, H_exponent,
+            )  # fmt: skip
+            return _peaks(model.take(rows), H, U_ds, settings)[0]
+
+        merged = _search(solve, grid, refine)
+        _, H_crit, value = merged.critical()
+        return value, H_crit, np.isfinite(merged.H).sum(axis=1)
+
+    dn, H_n, count_n = search(lon_model)
+    Y, H_y, count_y = search(lat_model)
+    return TunedGustDesignValues(
+        delta_n_max=dn,
+        n_limit_pos=1.0 + dn,
+        n_limit_neg=1.0 - dn,
+        critical_H_longitudinal_m=H_n,
+        Y_vt_max_N=Y,
+        critical_H_lateral_m=H_y,
+        gradients_longitudinal=count_n,
+        gradients_lateral=count_y,
     )

@@ -19,8 +19,16 @@ ComplexArray = NDArray[np.complex128]
 
 
 def _solve_2x2(M: ComplexArray, rhs: ComplexArray) -> ComplexArray:
-    """Solve M x = rhs for a stack of 2×2 systems (LU with pivoting, numpy.linalg)."""
-    return np.linalg.solve(M, rhs[..., None])[..., 0]
+    """Solve M x = rhs for a stack of 2×2 systems by Cramer's rule, which is forward
+    stable for n = 2 (Higham, Accuracy and Stability of Numerical Algorithms, 2nd ed.,
+    §1.10.1) and, as arrays, an order of magnitude faster than numpy.linalg.solve's LAPACK
+    call per matrix (the tuned gust solves one per frequency line of every condition)."""
+    a, b, c, d = M[..., 0, 0], M[..., 0, 1], M[..., 1, 0], M[..., 1, 1]
+    det = a * d - b * c
+    x = np.empty((*np.broadcast_shapes(det.shape, rhs.shape[:-1]), 2), dtype=complex)
+    x[..., 0] = (d * rhs[..., 0] - b * rhs[..., 1]) / det
+    x[..., 1] = (a * rhs[..., 1] - c * rhs[..., 0]) / det
+    return x
 
 
 def longitudinal_frequency_response(

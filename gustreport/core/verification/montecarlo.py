@@ -43,6 +43,9 @@ def longitudinal_state_space(
 ) -> StateSpace:
     r"""Eq. (5) in the time domain, state x = (w, q), input φ∗w_g [m/s], output Δn [g].
 
+    Derivatives and U may be arrays of one shape (one value per condition): the matrices
+    are then stacks, shape (..., 2, 2) (the tuned gust of an envelope).
+
     .. math::
 
         \dot w = Z_w w + U q + Z_w' u, \quad
@@ -53,10 +56,10 @@ def longitudinal_state_space(
     """
     Zg = d.Z_w if Z_w_gust is None else Z_w_gust
     Mg = d.M_w if M_w_gust is None else M_w_gust
-    A = np.array([[d.Z_w, U], [d.M_w + d.M_wdot * d.Z_w, d.M_q + d.M_wdot * U]])
-    B = np.array([[Zg], [Mg + d.M_wdot * Zg]])
-    C = np.array([[-d.Z_w / G0, 0.0]])
-    D = np.array([[-Zg / G0]])
+    A = _matrix([d.Z_w, U], [d.M_w + d.M_wdot * d.Z_w, d.M_q + d.M_wdot * U])
+    B = _matrix([Zg], [Mg + d.M_wdot * Zg])
+    C = _matrix([-d.Z_w / G0, 0.0])
+    D = _matrix([-Zg / G0])
     return StateSpace(A, B, C, D)
 
 
@@ -74,6 +77,8 @@ def lateral_state_space(
 ) -> StateSpace:
     r"""Eq. (13) in the time domain, state x = (v, r), input Ψ∗v_g [m/s], output Y_VT [N].
 
+    Arrays of one shape give stacks of matrices, as :func:`longitudinal_state_space`.
+
     .. math::
 
         \dot v = Y_v v - U r - Y_v' u, \quad \dot r = N_v v + N_r r - N_v' u, \quad
@@ -82,11 +87,20 @@ def lateral_state_space(
     Yg = d.Y_v if Y_v_gust is None else Y_v_gust
     Ng = d.N_v if N_v_gust is None else N_v_gust
     kv = q * S / U * CY_beta_vt
-    A = np.array([[d.Y_v, -U], [d.N_v, d.N_r]])
-    B = np.array([[-Yg], [-Ng]])
-    C = np.array([[kv, q * S * CY_r_vt * b / (2 * U)]])
-    D = np.array([[-kv]])
+    A = _matrix([d.Y_v, -U], [d.N_v, d.N_r])
+    B = _matrix([-Yg], [-Ng])
+    C = _matrix([kv, q * S * CY_r_vt * b / (2 * U)])
+    D = _matrix([-kv])
     return StateSpace(A, B, C, D)
+
+
+def _matrix(*rows: list) -> FloatArray:
+    """A matrix from its rows of entries: floats give shape (rows, columns); arrays of
+    one shape (one value per condition) give a stack of matrices, shape (..., rows,
+    columns), with the same values as the matrix of each condition alone."""
+    entries = np.broadcast_arrays(*(np.asarray(x, dtype=float) for row in rows for x in row))
+    stacked = np.stack(entries, axis=-1)
+    return stacked.reshape(*entries[0].shape, len(rows), len(rows[0]))
 
 
 def synthesize_gust(
