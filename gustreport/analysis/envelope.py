@@ -7,9 +7,13 @@ derivatives replaced (:func:`condition_case`).
 The whole chain is evaluated as arrays, one chunk of conditions at a time, with no
 Python loop over conditions: ISA density, dimensional derivatives (Eqs. 5, 13), modes
 (Eqs. 9, 15), response integrals (Eq. 19, one vectorised call per chunk for both planes),
-Ā and N0 (Eqs. 20-23), discrete gust (Table 2, Pratt K_g) and design values (U_σ). Every
-formula is the core's, written once for floats and arrays, so a condition equals a single
-run of it to rounding.
+Ā and N0 (Eqs. 20-23), discrete gust (Table 2, Pratt K_g) and design values (U_σ), and,
+when the case asks for it (``regulation.tuned_gust``), the tuned discrete gust of
+25.341(a) (U_ref, F_g, the response to 1−cos gusts over 30-350 ft: arrays over
+conditions × gradients × frequency lines,
+:func:`gustreport.core.tuned_gust.tuned_gust_design_values`).
+Every formula is the core's, written once for floats and arrays, so a condition equals a
+single run of it to rounding.
 
 A single run is the authority on what the method refuses. Each stage of the chain flags
 the conditions that its vectorised check cannot clear — a superset of the single run's
@@ -18,7 +22,10 @@ altitude above a regulation table, a value that is not finite) — and runs that
 the single run (:mod:`gustreport.analysis.single`) for those conditions alone: its
 :class:`~gustreport.errors.CaseError` becomes the row's reason (the row keeps its
 condition and no numbers), and a condition it accepts keeps the values it computed. One
-bad condition no longer stops the envelope.
+bad condition no longer stops the envelope. The tuned gust is a comparison beside the
+others: where 25.341(a) gives no gust (above its U_ref table) or the response cannot be
+computed, the row keeps its other values and the column ``tuned_reason`` gives the
+single run's reason (a single run of such a condition refuses the case with it).
 
 Chunks are independent (:func:`evaluate_chunk` is a module-level function of the case and
 an index range), so they can run on any ``concurrent.futures`` executor, e.g. a Dask
@@ -40,6 +47,7 @@ from numpy.typing import NDArray
 
 from gustreport import regulations
 from gustreport.analysis import single
+from gustreport.analysis.gust_derivatives import gust_derivatives_at
 from gustreport.analysis.notices import CHART_BOX, regulation_notes
 from gustreport.case import Aircraft, Case, Derivatives, Flight, isa_density
 from gustreport.core import design, discrete, model, responses
@@ -84,10 +92,26 @@ RESULT_COLUMNS = (
 )  # fmt: skip
 """The computed values of a condition (floats; empty for a failed row)."""
 
+TUNED_COLUMNS = (
+    "tuned_U_ref_mps", "tuned_F_g", "tuned_delta_n", "tuned_n_limit_pos", "tuned_n_limit_neg",
+    "tuned_critical_H_longitudinal_m", "tuned_Y_vt_N", "tuned_critical_H_lateral_m",
+)  # fmt: skip
+"""The tuned discrete gust of 25.341(a) at a condition (floats; empty when the case does
+not ask for it, for a failed row, and for a condition with a ``tuned_reason``): U_ref at
+the speed point (V_D: half), F_g at the altitude, Δn_max, n = 1 ± Δn_max and the critical
+gust gradient H, Y_VT,max and its critical H."""
+
 COLUMNS = (*CONDITION_COLUMNS, *RESULT_COLUMNS, "outside_charts", "reason")
 """Columns of envelope.csv, in order: ``outside_charts`` counts the parameters outside
 the paper's charts (both planes); ``reason`` is empty for a computed row and says why a
 failed row has no numbers (the error a single run of the condition gives)."""
+
+TUNED_GUST_COLUMNS = (*COLUMNS, *TUNED_COLUMNS, "tuned_reason")
+"""Columns of envelope.csv when the case asks for the tuned gust (``regulation.
+tuned_gust``): :data:`COLUMNS`, then the tuned-gust columns (appended, so that the earlier
+columns keep their places and a case without the tuned gust writes the table as before),
+``tuned_reason`` saying why a computed row has no tuned-gust values (25.341(a) gives no
+gust there, or its response cannot be computed)."""
 
 CRITICAL = (
     ("design_delta_n", "continuous Δn = Ā_n U_σ"),
@@ -96,6 +120,18 @@ CRITICAL = (
     ("discrete_Y_vt_N", "discrete tail load (K_gt) [N]"),
 )
 """Design values for which the envelope names the critical (largest) condition."""
+
+TUNED_CRITICAL = (
+    ("tuned_delta_n", "tuned gust Δn (25.341(a))", "tuned_critical_H_longitudinal_m"),
+    ("tuned_Y_vt_N", "tuned gust Y_VT (25.341(a)) [N]", "tuned_critical_H_lateral_m"),
+)
+"""The tuned-gust design values with a critical condition (when the case asks for the
+tuned gust): key, description, the column of its critical gust gradient."""
+
+TUNED_CHUNK = 64
+"""Conditions per chunk when the tuned gust is evaluated (about 4 s of work at 60 ms per
+condition): progress stays visible and an executor gets work to share; the engine bounds
+the memory itself."""
 
 CONDITION_KEYS = ("index", "altitude_m", "altitude_ft", "speed_point", "speed_tas_mps",
                   "speed_eas_mps", "mass_kg", "loading")  # fmt: skip
@@ -114,8 +150,9 @@ FAILURES_LISTED = 100
 class EnvelopeTable(Sequence[dict[str, object]]):
     """Every condition of an envelope, stored by column (about 250 bytes per condition).
 
-    A sequence of rows: ``table[i]`` is condition i as a dict keyed by :data:`COLUMNS`
-    (floats, None where there is no value), built on demand. :meth:`column` gives a
+    A sequence of rows: ``table[i]`` is condition i as a dict keyed by :attr:`columns`
+    (:data:`COLUMNS`, or :data:`TUNED_GUST_COLUMNS` for a case with the tuned gust;
+    floats, None where there is no value), built on demand. :meth:`column` gives a
     column as a numpy array, :meth:`blocks` slices of all columns for the writers.
     """
 
@@ -123,24 +160,33 @@ class EnvelopeTable(Sequence[dict[str, object]]):
     loadings: tuple[str, ...]  # names of the loading codes
     values: dict[str, NDArray[Any]]  # float columns (NaN: no value) and integer codes
     reasons: dict[int, str] = field(default_factory=dict)  # failed conditions: index → why
+    tuned_reasons: dict[int, str] = field(default_factory=dict)  # no tuned gust: index → why
+    columns: tuple[str, ...] = COLUMNS  # the table's columns, in order
 
     @classmethod
-    def allocate(cls, size: int, speed_points: tuple[str, ...], loadings: tuple[str, ...]):
+    def allocate(
+        cls, size: int, speed_points: tuple[str, ...], loadings: tuple[str, ...],
+        tuned: bool = False,
+    ) -> EnvelopeTable:  # fmt: skip
+        """An empty table of ``size`` conditions (``tuned``: with the tuned-gust columns)."""
+        columns = TUNED_GUST_COLUMNS if tuned else COLUMNS
         values: dict[str, NDArray[Any]] = {"index": np.arange(size, dtype=np.int64)}
-        for name in CONDITION_COLUMNS[1:] + RESULT_COLUMNS:
-            if name not in ("speed_point", "loading"):
+        for name in columns[1:]:
+            if name not in ("speed_point", "loading", "outside_charts", "reason", "tuned_reason"):
                 values[name] = np.full(size, np.nan)
         values["speed_point"] = np.zeros(size, dtype=np.int16)
         values["loading"] = np.zeros(size, dtype=np.int16)
         values["outside_charts"] = np.full(size, -1, dtype=np.int16)  # -1: failed
-        return cls(speed_points, loadings, values)
+        return cls(speed_points, loadings, values, columns=columns)
 
     def fill(self, part: ChunkResult) -> None:
         """Copy one evaluated chunk into its slice."""
         sl = slice(part.start, part.stop)
         for name, arr in part.values.items():
-            self.values[name][sl] = arr
+            if name in self.values:  # the tuned-gust columns only in a table that has them
+                self.values[name][sl] = arr
         self.reasons.update(part.reasons)
+        self.tuned_reasons.update(part.tuned_reasons)
 
     def __len__(self) -> int:
         return int(self.values["index"].size)
@@ -153,7 +199,7 @@ class EnvelopeTable(Sequence[dict[str, object]]):
         if not 0 <= i < len(self):
             raise IndexError(i)
         row: dict[str, object] = {}
-        for name in COLUMNS:
+        for name in self.columns:
             if name == "index":
                 row[name] = int(self.values[name][i])
             elif name == "speed_point":
@@ -165,6 +211,8 @@ class EnvelopeTable(Sequence[dict[str, object]]):
                 row[name] = None if count < 0 else count
             elif name == "reason":
                 row[name] = self.reasons.get(i)
+            elif name == "tuned_reason":
+                row[name] = self.tuned_reasons.get(i)
             else:
                 value = float(self.values[name][i])
                 row[name] = None if math.isnan(value) else value
@@ -189,7 +237,7 @@ class EnvelopeTable(Sequence[dict[str, object]]):
         return self.values["outside_charts"] < 0
 
     def blocks(self, size: int = CHUNK) -> Iterator[dict[str, Any]]:
-        """Consecutive slices of every column of :data:`COLUMNS`, for the table writers:
+        """Consecutive slices of every column of :attr:`columns`, for the table writers:
         float arrays (NaN: empty), integer arrays (masked where empty) and lists of text
         (None: empty)."""
         speed_points = np.array(self.speed_points, dtype=object)
@@ -197,7 +245,7 @@ class EnvelopeTable(Sequence[dict[str, object]]):
         for start in range(0, len(self), size):
             sl = slice(start, min(start + size, len(self)))
             block: dict[str, Any] = {}
-            for name in COLUMNS:
+            for name in self.columns:
                 if name == "speed_point":
                     block[name] = speed_points[self.values[name][sl]].tolist()
                 elif name == "loading":
@@ -207,6 +255,8 @@ class EnvelopeTable(Sequence[dict[str, object]]):
                     block[name] = np.ma.masked_less(count, 0)
                 elif name == "reason":
                     block[name] = [self.reasons.get(i) for i in range(sl.start, sl.stop)]
+                elif name == "tuned_reason":
+                    block[name] = [self.tuned_reasons.get(i) for i in range(sl.start, sl.stop)]
                 else:
                     block[name] = self.values[name][sl]
             yield block
@@ -229,6 +279,11 @@ class EnvelopeResult:
     def failed_rows(self) -> list[dict[str, object]]:
         """The conditions that could not be evaluated, each with its reason."""
         return [self.rows[i] for i in sorted(self.rows.reasons)]
+
+    @property
+    def tuned_failed_rows(self) -> list[dict[str, object]]:
+        """The computed conditions without tuned-gust values, each with its reason."""
+        return [self.rows[i] for i in sorted(self.rows.tuned_reasons)]
 
 
 # --------------------------------------------------------------------------------------
@@ -370,6 +425,7 @@ def _condition_case(case: Case, c: Condition, aircraft: Aircraft, derivatives: D
         speed_point=c.speed_point,
         density_source="ISA",
         altitude_source="given",
+        max_operating_altitude_m=case.flight.max_operating_altitude_m,
     )
     return dataclasses.replace(
         case, aircraft=aircraft, derivatives=derivatives, flight=flight, envelope=None, mission=None
@@ -406,8 +462,11 @@ def evaluate_envelope(
     except CaseError as exc:
         raise exc.with_file(case.source) from None
     total = grid.size
-    table = EnvelopeTable.allocate(total, grid.speed_points, grid.loadings)
-    bounds = [(s, min(s + CHUNK, total)) for s in range(0, total, CHUNK)]
+    table = EnvelopeTable.allocate(
+        total, grid.speed_points, grid.loadings, tuned=case.regulation.tuned_gust is not None
+    )
+    step = CHUNK if case.regulation.tuned_gust is None else min(CHUNK, TUNED_CHUNK)
+    bounds = [(s, min(s + step, total)) for s in range(0, total, step)]
     done = 0
     if executor is None:
         parts: Iterator[ChunkResult] = (evaluate_chunk(case, s, e) for s, e in bounds)
@@ -431,6 +490,7 @@ class ChunkResult:
     stop: int
     values: dict[str, NDArray[Any]]
     reasons: dict[int, str]
+    tuned_reasons: dict[int, str] = field(default_factory=dict)
 
 
 def evaluate_chunk(case: Case, start: int, stop: int) -> ChunkResult:
@@ -441,7 +501,7 @@ def evaluate_chunk(case: Case, start: int, stop: int) -> ChunkResult:
     chain = _Chain(case, grid, c)
     with np.errstate(all="ignore"):  # refused conditions give NaN or inf: flagged below
         chain.run()
-    return ChunkResult(start, stop, chain.columns(), chain.reasons)
+    return ChunkResult(start, stop, chain.columns(), chain.reasons, chain.tuned_reasons)
 
 
 class _Chain:
@@ -453,6 +513,7 @@ class _Chain:
         self.n = c.index.size
         self.ok = np.ones(self.n, dtype=bool)
         self.reasons: dict[int, str] = {}
+        self.tuned_reasons: dict[int, str] = {}  # computed conditions without a tuned gust
         self._cases: dict[int, Case] = {}
         self.v: dict[str, NDArray[np.float64]] = {}  # every computed quantity, by name
 
@@ -462,8 +523,7 @@ class _Chain:
         self.responses()  # Eqs. 20-23
         self.discrete()  # Table 2 (Pratt K_g), 14 CFR 23.341(c), 23.443(c)
         self.design()  # U_σ, Ā·U_σ
-        # Issue 12: the tuned discrete gust (14 CFR 25.341(a)) per condition is the next
-        # stage here, on the same arrays (self.v, self.ok), before the outside-chart count.
+        self.tuned_gust()  # 14 CFR 25.341(a), when the case asks for it
         self.outside_charts()
 
     # -- the single run, for the conditions a vectorised check cannot clear -------------
@@ -522,6 +582,11 @@ class _Chain:
             weight_y=C2**2, gain_y=responses.tail_load_gain(q, S, U, D.CY_beta_vt),
         )  # fmt: skip
         flagged = _not_finite(*(v[k] for k in v if k != "CL_alpha"))
+        self.d = d  # the loadings' derivatives, for the tuned gust's gust derivatives
+        v.update(  # Eqs. 5 and 13 dimensional, for the tuned gust
+            Z_w=long_d.Z_w, M_w=long_d.M_w, M_wdot=long_d.M_wdot, M_q=long_d.M_q,
+            Y_v=lat_d.Y_v, N_v=lat_d.N_v, N_r=lat_d.N_r,
+        )  # fmt: skip
         for (omega0_sq, _damping, force), mode in ((coef_n, sp), (coef_y, fy)):
             # The single run's refusals (model.short_period, model.flat_yaw): a flagged
             # condition is checked by the single run, which decides and gives the reason.
@@ -538,6 +603,8 @@ class _Chain:
             omega0_y=fy.omega0, zeta_y=fy.zeta, ak0_y=fy.ak0, sk0_y=fy.sk0,
             weight_n=responses.load_factor_weight(sp), gain_n=s.gain_n,
             weight_y=s.C2**2, gain_y=s.gain_y,
+            **{name: getattr(s.long_d, name) for name in ("Z_w", "M_w", "M_wdot", "M_q")},
+            **{name: getattr(s.lat_d, name) for name in ("Y_v", "N_v", "N_r")},
         )  # fmt: skip
 
     def integrals(self) -> None:
@@ -672,6 +739,82 @@ class _Chain:
         x = single.design_values(cc, *single.planes(cc, cc.flight))
         self.store(i, U_sigma=x.U_sigma_mps, delta_n_des=x.delta_n, Y_vt_des=x.Y_vt_N)
 
+    def tuned_gust(self) -> None:
+        """The tuned discrete gust of 25.341(a), as :func:`gustreport.analysis.tuned_gust.
+        tuned_gust_values` for one case: U_ref at the speed point and altitude, F_g at the
+        altitude, then the response of both planes to 1−cos gusts over the case's grid of
+        gradients with its refinement (:func:`gustreport.core.tuned_gust.
+        tuned_gust_design_values`, the single case's search, as arrays over conditions ×
+        H × frequency in batches of bounded memory). A condition it cannot clear is
+        settled by the single run's tuned-gust stage: its CaseError becomes the
+        condition's ``tuned_reason``, and the row keeps its other values."""
+        v, c, case = self.v, self.c, self.case
+        for name in _TUNED:
+            v[name] = np.full(self.n, np.nan)
+        reg, ac, tb, D = case.regulation, case.aircraft, case.turbulence, case.derivatives
+        if reg.tuned_gust is None:
+            return
+        from gustreport.core import tuned_gust as tg  # scipy's FFT: only when asked for
+
+        basis = regulations.load_tuned_gust_basis(reg.tuned_gust)
+        profile = design.FlightProfile(reg.R1, reg.R2, reg.Z_mo_m, reg.F_g)
+        v["U_ref_t"] = self._by_speed_point(
+            lambda sp, h: tg.reference_gust_velocity_array(basis, sp, h)
+        )
+        v["F_g_t"] = np.asarray(
+            design.flight_profile_factor(profile, c.altitude_m, basis.F_gz_altitude_m.value)
+        )
+        dimensional = ("Z_w", "M_w", "M_wdot", "M_q", "Y_v", "N_v", "N_r")
+        flagged = _not_finite(v["U_ref_t"], v["F_g_t"], *(v[k] for k in dimensional))
+        self.settle_tuned(flagged)
+        rows = np.flatnonzero(self.ok & ~flagged)
+        if not rows.size:
+            return
+        U, rho, m = c.speed_tas_mps[rows], c.density_kgm3[rows], c.mass_kg[rows]
+        q = 0.5 * rho * U**2  # as Flight.dynamic_pressure_pa
+        gust: dict[str, NDArray[np.float64] | None] = {}
+        if D.gust is not None:
+            d = dataclasses.replace(D, **{k: x[rows] for k, x in self.d.items()})
+            g = gust_derivatives_at(D.gust, d, q=q, U=U, rho=rho, mass_kg=m, aircraft=ac)
+            gust = {"Z_w_gust": g.Z_w, "M_w_gust": g.M_w, "Y_v_gust": g.Y_v, "N_v_gust": g.N_v}
+        t = tg.tuned_gust_design_values(
+            model.LongitudinalDerivatives(*(v[k][rows] for k in dimensional[:4])),
+            model.LateralDerivatives(*(v[k][rows] for k in dimensional[4:])),
+            U=U, rho=rho, c=ac.mean_chord_m, b=ac.span_m, q=q, S=ac.wing_area_m2,
+            CY_beta_vt=D.CY_beta_vt, CY_r_vt=D.CY_r_vt, a_vertical=tb.attenuation_vertical,
+            a_lateral=tb.attenuation_lateral, U_ref_mps=v["U_ref_t"][rows],
+            F_g=v["F_g_t"][rows], H_range_m=(basis.H_min_m.value, basis.H_max_m.value),
+            H_reference_m=basis.H_reference_m.value, H_exponent=basis.H_exponent.value,
+            **gust,
+        )  # fmt: skip
+        v["delta_n_t"][rows], v["H_n_t"][rows] = t.delta_n_max, t.critical_H_longitudinal_m
+        v["Y_vt_t"][rows], v["H_y_t"][rows] = t.Y_vt_max_N, t.critical_H_lateral_m
+        unsettled = np.zeros(self.n, dtype=bool)
+        unsettled[rows] = _not_finite(t.delta_n_max, t.Y_vt_max_N)  # e.g. a mode not decaying
+        self.settle_tuned(unsettled)
+
+    def settle_tuned(self, flagged: NDArray[np.bool_]) -> None:
+        """:meth:`settle` for the tuned gust: the single run's tuned-gust stage for each
+        flagged condition still in the chain; its CaseError becomes the condition's
+        ``tuned_reason`` (the row keeps its other values), else it stores its values."""
+        from gustreport.analysis.tuned_gust import tuned_gust_values
+
+        for i in np.flatnonzero(flagged & self.ok):
+            cc = self.case_at(int(i))
+            for name in _TUNED:
+                self.v[name][i] = np.nan
+            try:
+                with single.extreme_inputs_as_case_errors():
+                    s = single.setup_planes(cc, cc.flight)
+                    t = tuned_gust_values(cc, s.long_d, s.lat_d)
+            except CaseError as exc:
+                self.tuned_reasons[int(self.c.index[i])] = str(exc)
+                continue
+            self.store(
+                int(i), U_ref_t=t.U_ref_mps, F_g_t=t.flight_profile.F_g, delta_n_t=t.delta_n,
+                H_n_t=t.critical_H_longitudinal_m, Y_vt_t=t.Y_vt_N, H_y_t=t.critical_H_lateral_m,
+            )  # fmt: skip
+
     def outside_charts(self) -> None:
         """How many of a k0, s k0, ζ of both planes lie outside the paper's charts (the
         count of :func:`gustreport.analysis.notices.outside_charts` notices)."""
@@ -727,7 +870,20 @@ class _Chain:
             out[column] = result(name)
         out["design_n_limit_pos"] = 1.0 + out["design_delta_n"]
         out["design_n_limit_neg"] = 1.0 - out["design_delta_n"]
+        tuned = {
+            "tuned_U_ref_mps": "U_ref_t", "tuned_F_g": "F_g_t", "tuned_delta_n": "delta_n_t",
+            "tuned_critical_H_longitudinal_m": "H_n_t", "tuned_Y_vt_N": "Y_vt_t",
+            "tuned_critical_H_lateral_m": "H_y_t",
+        }  # fmt: skip
+        for column, name in tuned.items():
+            out[column] = result(name)
+        out["tuned_n_limit_pos"] = 1.0 + out["tuned_delta_n"]
+        out["tuned_n_limit_neg"] = 1.0 - out["tuned_delta_n"]
         return out
+
+
+_TUNED = ("U_ref_t", "F_g_t", "delta_n_t", "H_n_t", "Y_vt_t", "H_y_t")
+"""The chain's names of the tuned-gust values (columns ``tuned_*``)."""
 
 
 def _distinct_rows(points: NDArray[np.float64]) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
@@ -766,7 +922,9 @@ def _not_finite(*arrays: NDArray[np.float64]) -> NDArray[np.bool_]:
 
 def _critical(table: EnvelopeTable) -> dict[str, dict[str, object]]:
     critical = {}
-    for key, _label in CRITICAL:
+    for key in [k for k, _ in CRITICAL] + [k for k, _, _ in TUNED_CRITICAL]:
+        if key not in table.values:  # a case without the tuned gust
+            continue
         values = table.column(key)
         if np.all(np.isnan(values)):
             continue
@@ -792,6 +950,7 @@ def _messages(
             f"envelope: {failed} of {n} conditions could not be evaluated; each is a row "
             f"with its reason and no numbers (envelope.csv, column reason)"
         )
+    warnings += _tuned_gust_warnings(case, table)
     notices = list(case.notices)
     outside = int(np.count_nonzero(table.values["outside_charts"] > 0))
     if outside:
@@ -799,7 +958,52 @@ def _messages(
             f"envelope: {outside} of {n} conditions have parameters outside the paper's "
             f"charts (column outside_charts); the integrals are computed exactly all the same"
         )
+    notices += _tuned_gust_notices(case, table)
     return tuple(dict.fromkeys(warnings)), tuple(dict.fromkeys(notices))
+
+
+def _tuned_gust_warnings(case: Case, table: EnvelopeTable) -> list[str]:
+    """The conditions without tuned-gust values, and those above Z_mo (where a single run
+    warns that F_g = 1)."""
+    reg = case.regulation
+    if reg.tuned_gust is None:
+        return []
+    n, out = len(table), []
+    missing = len(table.tuned_reasons)
+    if missing:
+        out.append(
+            f"envelope: regulation.tuned_gust: {missing} of {n} conditions have no tuned-gust "
+            f"values (25.341(a) gives no gust there, or the response cannot be computed); "
+            f"each has its reason (envelope.csv, column `tuned_reason`)"
+        )
+    above = int(np.count_nonzero(table.values["altitude_m"] > (reg.Z_mo_m or np.inf)))
+    if above:
+        out.append(
+            f"envelope: {above} of {n} conditions are above the maximum operating altitude "
+            f"Z_mo = {reg.Z_mo_m:.0f} m ({(reg.Z_mo_m or 0) / FT:.0f} ft): F_g = 1 there"
+        )
+    return out
+
+
+def _tuned_gust_notices(case: Case, table: EnvelopeTable) -> list[str]:
+    """As :func:`gustreport.analysis.notices.tuned_gust_notes` for one case: conditions
+    whose critical gust gradient is an end of 25.341(a)(3)'s range."""
+    if case.regulation.tuned_gust is None:
+        return []
+    basis = regulations.load_tuned_gust_basis(case.regulation.tuned_gust)
+    out = []
+    for what, column in (("Δn", "tuned_critical_H_longitudinal_m"),
+                         ("Y_VT", "tuned_critical_H_lateral_m")):  # fmt: skip
+        H = table.column(column)
+        for end, name in ((basis.H_min_m.value, "shortest"), (basis.H_max_m.value, "longest")):
+            count = int(np.count_nonzero(np.isclose(H, end, rtol=1e-9, atol=0.0)))
+            if count:
+                out.append(
+                    f"envelope: regulation.tuned_gust: at {count} of {len(table)} conditions "
+                    f"the critical gust gradient of {what} is the {name} of 25.341(a)(3) "
+                    f"(H = {end:.4g} m, {end / FT:.0f} ft): the peak is still rising there"
+                )
+    return out
 
 
 def critical_document(
@@ -818,6 +1022,18 @@ def critical_document(
             "value": row[key],
             "condition": {k: row[k] for k in CONDITION_KEYS},
         }
+    for key, label, H_column in TUNED_CRITICAL:
+        row = result.critical.get(key)
+        if row is None:
+            continue
+        critical[key] = {
+            "description": label,
+            "value": row[key],
+            "critical_H_m": row[H_column],
+            "U_ref_mps": row["tuned_U_ref_mps"],
+            "F_g": row["tuned_F_g"],
+            "condition": {k: row[k] for k in CONDITION_KEYS},
+        }
     failed = result.failed_rows[:FAILURES_LISTED]
     doc: dict[str, Any] = {
         "schema": "gustreport/envelope/v1",
@@ -833,6 +1049,33 @@ def critical_document(
         "warnings": list(result.warnings),
         "notices": list(result.notices),
     }
+    if case.regulation.tuned_gust is not None:
+        doc["tuned_gust"] = _tuned_gust_document(case, result)
     if tables:
         doc["tables"] = {name: {"sha256": sha} for name, sha in tables.items()}
     return doc
+
+
+def _tuned_gust_document(case: Case, result: EnvelopeResult) -> dict[str, Any]:
+    """envelope.yaml's ``tuned_gust``: the basis, what its values are for this airplane,
+    how many conditions have them, and the first :data:`FAILURES_LISTED` without."""
+    from gustreport.analysis.notices import tuned_gust_applicability
+    from gustreport.analysis.tuned_gust import METHOD
+
+    basis = regulations.load_tuned_gust_basis(case.regulation.tuned_gust)  # type: ignore[arg-type]
+    table = result.rows
+    computed = int(np.count_nonzero(np.isfinite(table.column("tuned_delta_n"))))
+    return {
+        "basis": basis.name,
+        "citation": " ".join(basis.citation.split()),
+        "applicability": tuned_gust_applicability(case),
+        "method": METHOD,
+        "H_min_m": basis.H_min_m.value,
+        "H_max_m": basis.H_max_m.value,
+        "computed": computed,
+        "without_values": len(table.tuned_reasons),
+        "conditions_without_values": [
+            {**{k: row[k] for k in CONDITION_KEYS}, "reason": row["tuned_reason"]}
+            for row in result.tuned_failed_rows[:FAILURES_LISTED]
+        ],
+    }

@@ -5,11 +5,12 @@ simulation) and the tuned discrete gust; the closed forms cannot use them."""
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
-from gustreport.case import Case
+from gustreport.case import Aircraft, Case, Derivatives, GustCoefficients
 from gustreport.core import model
 
-__all__ = ["GustDerivatives", "gust_derivatives_of"]
+__all__ = ["GustDerivatives", "gust_derivatives_at", "gust_derivatives_of"]
 
 
 @dataclass(frozen=True)
@@ -39,16 +40,35 @@ def gust_derivatives_of(case: Case) -> GustDerivatives:
     g = case.derivatives.gust
     if g is None:
         return GustDerivatives()
-    ac, fl, d = case.aircraft, case.flight, case.derivatives
+    ac, fl = case.aircraft, case.flight
+    return gust_derivatives_at(
+        g, case.derivatives, q=fl.dynamic_pressure_pa, U=fl.speed_mps, rho=fl.density_kgm3,
+        mass_kg=ac.mass_kg, aircraft=ac,
+    )  # fmt: skip
+
+
+def gust_derivatives_at(
+    g: GustCoefficients,
+    d: Derivatives,
+    *,
+    q: Any,
+    U: Any,
+    rho: Any,
+    mass_kg: Any,
+    aircraft: Aircraft,
+) -> GustDerivatives:
+    """:func:`gust_derivatives_of` at given flight values: floats, or arrays of one value
+    per condition (an envelope's, whose ``d`` then holds arrays of the loadings'
+    derivatives)."""
+    ac = aircraft
     lon = model.longitudinal_derivatives(
-        fl.dynamic_pressure_pa, ac.wing_area_m2, ac.mean_chord_m, ac.mass_kg,
-        ac.pitch_inertia_kgm2, fl.speed_mps,
+        q, ac.wing_area_m2, ac.mean_chord_m, mass_kg, ac.pitch_inertia_kgm2, U,
         d.CL_alpha if g.CL_alpha is None else g.CL_alpha,
         d.Cm_alpha if g.Cm_alpha is None else g.Cm_alpha, d.Cm_alphadot, d.Cm_q,
     )  # fmt: skip
     lat = model.lateral_derivatives(
-        fl.density_kgm3, fl.speed_mps, ac.wing_area_m2, ac.span_m, ac.mass_kg,
-        ac.yaw_inertia_kgm2, d.CY_beta if g.CY_beta is None else g.CY_beta,
+        rho, U, ac.wing_area_m2, ac.span_m, mass_kg, ac.yaw_inertia_kgm2,
+        d.CY_beta if g.CY_beta is None else g.CY_beta,
         d.Cn_beta if g.Cn_beta is None else g.Cn_beta, d.Cn_r,
     )  # fmt: skip
     return GustDerivatives(

@@ -116,15 +116,15 @@ def write_envelope(
 
 def _write_tables(result: Any, scratch: Path, parquet: bool) -> dict[str, tuple[Path, str]]:
     """envelope.csv (and envelope.parquet) in ``scratch``: name → (path, sha256)."""
-    from gustreport.analysis.envelope import COLUMNS
     from gustreport.output.folder import ENVELOPE_CSV, ENVELOPE_PARQUET, file_sha256, write_stream
     from gustreport.output.serialize import csv_stream, write_parquet
 
+    columns = result.rows.columns  # with the tuned-gust columns when the case asks for them
     path = scratch / ENVELOPE_CSV
-    tables = {ENVELOPE_CSV: (path, write_stream(path, csv_stream(COLUMNS, result.rows.blocks())))}
+    tables = {ENVELOPE_CSV: (path, write_stream(path, csv_stream(columns, result.rows.blocks())))}
     if parquet:
         path = scratch / ENVELOPE_PARQUET
-        write_parquet(path, COLUMNS, result.rows.blocks())
+        write_parquet(path, columns, result.rows.blocks())
         tables[ENVELOPE_PARQUET] = (path, file_sha256(path))
     return tables
 

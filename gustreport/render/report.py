@@ -470,13 +470,13 @@ def _envelope(case: Case, units: Presentation, first_figure: int) -> dict | None
     as envelope.csv for the PDF's attachments."""
     if case.envelope is None:
         return None
-    from gustreport.analysis.envelope import COLUMNS, critical_document, evaluate_envelope
+    from gustreport.analysis.envelope import critical_document, evaluate_envelope
     from gustreport.output.serialize import csv_table
     from gustreport.render.envelope import envelope_view
 
     result = evaluate_envelope(case)
     view = envelope_view(case, result, critical_document(case, result), units, first_figure)
-    return {**view, "csv": csv_table(COLUMNS, result.rows).encode("utf-8")}
+    return {**view, "csv": csv_table(result.rows.columns, result.rows).encode("utf-8")}
 
 
 # --------------------------------------------------------------------------------------

@@ -25,6 +25,7 @@ import numpy as np
 import pytest
 from scipy import integrate
 
+from gustreport.core import tuned_gust as tg
 from gustreport.core.model import (
     LateralDerivatives,
     LongitudinalDerivatives,
@@ -498,3 +499,40 @@ def test_input_errors():
         case.longitudinal(GRID, U_DS, history_H_m=[500.0])
     with pytest.raises(ValueError):
         true_gust_velocity(10.0, -1.0)
+
+
+def test_many_conditions_at_once_use_bounded_memory():
+    """tuned_gust_design_values over conditions x H x frequency solves in batches of at
+    most _BATCH_VALUES values: eight times the conditions need about the same peak memory
+    (a search holding all conditions at once would need about eight times as much), and
+    each condition's values do not depend on the others evaluated with it."""
+    import tracemalloc
+
+    def conditions(k: int):
+        s = np.linspace(0.0, 1.0, k)
+        return dict(
+            lon=LongitudinalDerivatives(-1.6 - 0.4 * s, -0.05 - 0.03 * s, -0.003, -2.4),
+            lat=LateralDerivatives(-0.2, 0.01 + 0.005 * s, -0.4),
+            U=120.0 + 60.0 * s,
+        )
+
+    peaks, values = [], []
+    for k in (2, 16):
+        c = conditions(k)
+        tracemalloc.start()
+        v = tg.tuned_gust_design_values(
+            c["lon"], c["lat"], U=c["U"], rho=1.0, c=1.6, b=11.0, q=7200.0, S=16.0,
+            CY_beta_vt=-0.3, CY_r_vt=0.2, a_vertical=0.6, a_lateral=0.8, U_ref_mps=17.07,
+            F_g=1.0,
+        )  # fmt: skip
+        peaks.append(tracemalloc.get_traced_memory()[1])
+        tracemalloc.stop()
+        values.append(v)
+    assert peaks[1] < 1.5 * peaks[0], peaks
+    assert peaks[1] < 40 * 16 * tg._BATCH_VALUES, peaks  # a few batches of complex values
+    # the ends of the range are the same conditions in both calls
+    for few, many in ((0, 0), (1, 15)):
+        for key in ("delta_n_max", "Y_vt_max_N", "critical_H_longitudinal_m"):
+            assert getattr(values[0], key)[few] == pytest.approx(
+                getattr(values[1], key)[many], rel=1e-12
+            ), key
