@@ -1,5 +1,6 @@
 """The envelope chart: Δn and Y_VT over altitude for each speed point, continuous
-beside discrete, drawn from the envelope's rows (:mod:`gustreport.analysis.envelope`)."""
+beside discrete and the tuned gust, drawn from the envelope's rows
+(:mod:`gustreport.analysis.envelope`)."""
 
 from __future__ import annotations
 
@@ -25,29 +26,35 @@ from gustreport.charts.units import SI, Presentation
 @styled
 def envelope_figure(rows: Sequence[Mapping[str, Any]], units: Presentation = SI) -> Figure:
     """Δn and Y_VT over altitude, one colour per speed point: continuous (Ā·U_σ, solid)
-    beside discrete (K_g, dashed), each the largest over masses and loadings; the critical
-    condition of each is marked (circle: continuous, square: discrete). ``rows`` are the
-    envelope's table (read by column, fast for any size) or a sequence of row dicts; axes
-    in the report's ``units``."""
+    beside discrete (K_g, dashed) and, where the envelope has it, the tuned discrete gust
+    of 25.341(a) (dotted), each the largest over masses and loadings; the critical
+    condition of each is marked (circle: continuous, square: discrete, triangle: tuned).
+    ``rows`` are the envelope's table (read by column, fast for any size) or a sequence of
+    row dicts; axes in the report's ``units``."""
     force, length = units.unit("force"), units.unit("length")
-    fig, axes = figure(3.6, 1, 2, left=0.62, wgap=0.85, bottom=0.95, top=0.3)
+    tuned = any(not np.all(np.isnan(_values(rows, k))) for k in ("tuned_delta_n", "tuned_Y_vt_N")
+                if _has(rows, k))  # fmt: skip
+    fig, axes = figure(
+        3.9 if tuned else 3.6, 1, 2, left=0.62, wgap=0.85, bottom=1.2 if tuned else 0.95, top=0.3
+    )
     panels = (
-        (axes[0, 0], "design_delta_n", "discrete_delta_n", 1.0, "Δn [g]",
+        (axes[0, 0], ("design_delta_n", "discrete_delta_n", "tuned_delta_n"), 1.0, "Δn [g]",
          "Incremental normal load factor"),
-        (axes[0, 1], "design_Y_vt_N", "discrete_Y_vt_N", units.factor("force"),
+        (axes[0, 1], ("design_Y_vt_N", "discrete_Y_vt_N", "tuned_Y_vt_N"), units.factor("force"),
          f"{Y_VT} [{force}]", "Vertical-tail side load"),
     )  # fmt: skip
+    styles = (("-", "o"), ("--", "s"), (":", "^"))[: 3 if tuned else 2]
     point = _column(rows, "speed_point").astype(str)
     h = _column(rows, "altitude_m").astype(float) * units.factor("length")
     points = sorted(set(point.tolist()))
-    for ax, cont, disc, scale, ylabel, title in panels:
+    for ax, keys, scale, ylabel, title in panels:
         for i, sp in enumerate(points):
             color = OKABE_ITO[i % 7]
-            for key, ls in ((cont, "-"), (disc, "--")):
+            for key, (ls, _marker) in zip(keys, styles, strict=False):
                 hs, best = _largest_by_altitude(h, _values(rows, key) * scale, point == sp)
                 if hs.size:
                     ax.plot(hs, best, ls=ls, color=color)
-        for key, marker in ((cont, "o"), (disc, "s")):
+        for key, (_ls, marker) in zip(keys, styles, strict=False):
             values = _values(rows, key)
             if not np.all(np.isnan(values)):
                 top = int(np.argmax(np.where(np.isnan(values), -np.inf, values)))
@@ -57,17 +64,27 @@ def envelope_figure(rows: Sequence[Mapping[str, Any]], units: Presentation = SI)
         ax.set_ylabel(ylabel)
         ax.set_title(title)
         ax.set_ylim(bottom=0)
+    names = [(f"continuous (Ā·{U_SIGMA})", "continuous"), (f"discrete ({K_G})", "discrete"),
+             ("tuned gust (25.341(a))", "tuned")][: len(styles)]  # fmt: skip
     handles = [
         *(Line2D([], [], color=OKABE_ITO[i % 7], label=sp) for i, sp in enumerate(points)),
-        Line2D([], [], color="0.3", label=f"continuous (Ā·{U_SIGMA})"),
-        Line2D([], [], color="0.3", ls="--", label=f"discrete ({K_G})"),
-        Line2D([], [], marker="o", ms=7, mfc="none", mec="0.1", ls="none",
-               label="critical, continuous"),
-        Line2D([], [], marker="s", ms=7, mfc="none", mec="0.1", ls="none",
-               label="critical, discrete"),
+        *(Line2D([], [], color="0.3", ls=ls, label=name)
+          for (ls, _), (name, _) in zip(styles, names, strict=True)),
+        *(Line2D([], [], marker=marker, ms=7, mfc="none", mec="0.1", ls="none",
+                 label=f"critical, {short}")
+          for (_, marker), (_, short) in zip(styles, names, strict=True)),
     ]  # fmt: skip
-    figure_legend_below(fig, handles, ncols=4)
+    figure_legend_below(fig, handles, ncols=3 if tuned else 4)
     return fig
+
+
+def _has(rows: Sequence[Mapping[str, Any]], key: str) -> bool:
+    """Whether the rows have the column (an envelope table or row dicts of a case without
+    the tuned gust have no tuned-gust columns)."""
+    columns = getattr(rows, "columns", None)
+    if columns is not None:
+        return key in columns
+    return bool(rows) and key in rows[0]
 
 
 def _column(rows: Sequence[Mapping[str, Any]], key: str) -> np.ndarray:

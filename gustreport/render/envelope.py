@@ -10,6 +10,8 @@ from __future__ import annotations
 import datetime as dt
 from typing import Any
 
+import numpy as np
+
 from gustreport.analysis.envelope import EnvelopeResult
 from gustreport.case import Case
 from gustreport.charts.envelope import envelope_figure
@@ -38,6 +40,8 @@ CRITICAL_NAMES = {
     "design_Y_vt_N": ("continuous turbulence Y_VT = Ā_yVT U_σ", "force"),
     "discrete_delta_n": ("discrete gust Δn (K_g)", None),
     "discrete_Y_vt_N": ("discrete gust tail load Y_VT (K_gt)", "force"),
+    "tuned_delta_n": ("tuned discrete gust Δn (25.341(a))", None),
+    "tuned_Y_vt_N": ("tuned discrete gust tail load Y_VT (25.341(a))", "force"),
 }
 """The envelope's critical design values (keys of ``analysis.envelope.CRITICAL``): the
 report's name and kind of quantity (None: a load factor in g)."""
@@ -68,6 +72,8 @@ def envelope_view(
     for key, item in doc["critical"].items():
         name, kind = CRITICAL_NAMES.get(key, (item["description"], None))
         c = item["condition"]
+        if "critical_H_m" in item:  # a tuned gust: its gust gradient
+            name += f", critical H = {units.quantity('length', item['critical_H_m'], 3)}"
         critical.append(
             {
                 "name": name,
@@ -80,7 +86,8 @@ def envelope_view(
             }
         )
     points = sorted(set(result.rows.speed_points))  # the codes name each speed point once
-    text = envelope_figure_text(units, points)
+    tuned = doc.get("tuned_gust")
+    text = envelope_figure_text(units, points, tuned=bool(tuned and tuned["computed"]))
     svg = figure_svg(envelope_figure(result.rows, units), "fig-envelope", standalone=False)
     return {
         "conditions": doc["conditions"],
@@ -104,10 +111,82 @@ def envelope_view(
         "failed_shown": FAILED_SHOWN,
         "warnings": list(result.warnings),
         "notices": list(result.notices),
+        "tuned_gust": _tuned_gust_view(result, tuned, units),
         "tables": [(name, t["sha256"]) for name, t in doc.get("tables", {}).items()],
         "attached": attached,
         "summary_only": attached == ENVELOPE_YAML,
     }
+
+
+def _tuned_gust_view(
+    result: EnvelopeResult, tuned: dict[str, Any] | None, units: Presentation
+) -> dict[str, Any] | None:
+    """The tuned-gust paragraph: basis, applicability, how many conditions have values,
+    the range of the critical gust gradients, the conditions without values."""
+    if tuned is None:
+        return None
+    rows = result.rows
+    ranges = {}
+    for plane, column in (("longitudinal", "tuned_critical_H_longitudinal_m"),
+                          ("lateral", "tuned_critical_H_lateral_m")):  # fmt: skip
+        H = rows.column(column)
+        H = H[np.isfinite(H)]
+        ranges[plane] = (
+            (
+                units.quantity("length", float(H.min()), 3),
+                units.quantity("length", float(H.max()), 3),
+            )
+            if H.size
+            else None
+        )
+    return {
+        "basis": tuned["basis"],
+        "applicability": tuned["applicability"],
+        "computed": tuned["computed"],
+        "without_values": tuned["without_values"],
+        "H_min": units.quantity("length", tuned["H_min_m"], 3),
+        "H_max": units.quantity("length", tuned["H_max_m"], 3),
+        "critical_H": ranges,
+        "groups": _reason_groups(result, units),
+    }
+
+
+def _reason_groups(result: EnvelopeResult, units: Presentation) -> list[dict[str, Any]]:
+    """The conditions without tuned-gust values grouped by their reason (the same reason
+    repeats for every condition at an altitude): the conditions as index ranges, their
+    altitudes, the reason; at most :data:`FAILED_SHOWN` groups."""
+    rows = result.rows
+    by_reason: dict[str, list[int]] = {}
+    for i in sorted(rows.tuned_reasons):
+        by_reason.setdefault(rows.tuned_reasons[i], []).append(i)
+    altitude = rows.column("altitude_m")
+    groups = []
+    for reason, indices in list(by_reason.items())[:FAILED_SHOWN]:
+        heights = sorted({float(altitude[i]) for i in indices})
+        shown = ", ".join(units.quantity("length", h, 5) for h in heights[:6])
+        groups.append(
+            {
+                "count": len(indices),
+                "conditions": _ranges(indices),
+                "altitudes": shown + (", …" if len(heights) > 6 else ""),
+                "reason": reason,
+            }
+        )
+    return groups
+
+
+def _ranges(indices: list[int]) -> str:
+    """Sorted condition indices as ranges.
+
+    >>> _ranges([0, 1, 2, 5, 7, 8])
+    '0–2, 5, 7–8'
+    """
+    parts, start = [], indices[0]
+    for previous, following in zip(indices, [*indices[1:], None], strict=True):
+        if following is None or following != previous + 1:  # a range ends at ``previous``
+            parts.append(f"{start}–{previous}" if previous > start else f"{start}")
+            start = following  # type: ignore[assignment]
+    return ", ".join(parts)
 
 
 def envelope_html(

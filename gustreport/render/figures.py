@@ -222,18 +222,31 @@ def figure_texts(case: Case, results: Results, units: Presentation) -> dict[str,
     return texts
 
 
-def envelope_figure_text(units: Presentation, speed_points: list[str]) -> FigureText:
-    """The envelope chart's caption and alternative text."""
-    caption = (
-        "Δn and Y_VT over pressure altitude for each speed point, the largest over masses "
-        "and loadings: continuous turbulence (solid) beside the discrete gust (dashed); "
-        "circles and squares mark the critical conditions."
-    )
+def envelope_figure_text(
+    units: Presentation, speed_points: list[str], tuned: bool = False
+) -> FigureText:
+    """The envelope chart's caption and alternative text (``tuned``: with the tuned
+    discrete gust of 25.341(a))."""
+    if tuned:
+        caption = (
+            "Δn and Y_VT over pressure altitude for each speed point, the largest over "
+            "masses and loadings: continuous turbulence (solid), the Pratt discrete gust "
+            "(dashed) and the tuned discrete gust of 25.341(a) (dotted); circles, squares "
+            "and triangles mark the critical conditions."
+        )
+        styles = "continuous solid, Pratt discrete dashed and tuned gust dotted"
+    else:
+        caption = (
+            "Δn and Y_VT over pressure altitude for each speed point, the largest over "
+            "masses and loadings: continuous turbulence (solid) beside the discrete gust "
+            "(dashed); circles and squares mark the critical conditions."
+        )
+        styles = "continuous solid and discrete dashed"
     alt = (
         "Two line charts against pressure altitude in "
         f"{units.unit('length')}: incremental normal load factor (left) and vertical-tail "
         f"side load in {units.unit('force')} (right), one colour per speed point "
-        f"({', '.join(speed_points)}), continuous solid and discrete dashed; the critical "
+        f"({', '.join(speed_points)}), {styles}; the critical "
         "condition of each design value is circled."
     )
     return FigureText(caption, alt)
