@@ -1013,27 +1013,16 @@ def critical_document(
     failed conditions (the first :data:`FAILURES_LISTED`), the warnings and notices, and
     the sha256 of the table files written beside it (``tables``: name → sha256)."""
     critical = {}
-    for key, label in CRITICAL:
+    tuned = {key: H_column for key, _, H_column in TUNED_CRITICAL}
+    for key, label in [*CRITICAL, *((k, d) for k, d, _ in TUNED_CRITICAL)]:
         row = result.critical.get(key)
         if row is None:
             continue
-        critical[key] = {
-            "description": label,
-            "value": row[key],
-            "condition": {k: row[k] for k in CONDITION_KEYS},
-        }
-    for key, label, H_column in TUNED_CRITICAL:
-        row = result.critical.get(key)
-        if row is None:
-            continue
-        critical[key] = {
-            "description": label,
-            "value": row[key],
-            "critical_H_m": row[H_column],
-            "U_ref_mps": row["tuned_U_ref_mps"],
-            "F_g": row["tuned_F_g"],
-            "condition": {k: row[k] for k in CONDITION_KEYS},
-        }
+        item: dict[str, Any] = {"description": label, "value": row[key]}
+        if key in tuned:  # the tuned gust's critical H and gust intensity
+            item.update(critical_H_m=row[tuned[key]], U_ref_mps=row["tuned_U_ref_mps"],
+                        F_g=row["tuned_F_g"])  # fmt: skip
+        critical[key] = {**item, "condition": {k: row[k] for k in CONDITION_KEYS}}
     failed = result.failed_rows[:FAILURES_LISTED]
     doc: dict[str, Any] = {
         "schema": "gustreport/envelope/v1",

@@ -241,6 +241,7 @@ def envelope_figure_text(
             "and triangles mark the critical conditions."
         )
         styles = "continuous solid, Pratt discrete dashed and tuned gust dotted"
+        marked = "marked (circle, square, triangle)"
     else:
         caption = (
             "Δn and Y_VT over pressure altitude for each speed point, the largest over "
@@ -248,11 +249,12 @@ def envelope_figure_text(
             "(dashed); circles and squares mark the critical conditions."
         )
         styles = "continuous solid and discrete dashed"
+        marked = "circled"
     alt = (
         "Two line charts against pressure altitude in "
         f"{units.unit('length')}: incremental normal load factor (left) and vertical-tail "
         f"side load in {units.unit('force')} (right), one colour per speed point "
         f"({', '.join(speed_points)}), {styles}; the critical "
-        "condition of each design value is circled."
+        f"condition of each design value is {marked}."
     )
     return FigureText(caption, alt)

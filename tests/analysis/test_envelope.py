@@ -64,9 +64,10 @@ def condition_inputs(block: dict, index: int) -> dict:
     }
 
 
-def single_run_doc(doc: dict, index: int) -> dict:
+def single_run_doc(doc: dict, index: int, density=isa_troposphere_density) -> dict:
     """The same aircraft as an ordinary case file at one envelope condition, from the
-    envelope block of the case file (an EAS becomes TAS with the ISA density above)."""
+    envelope block of the case file (an EAS becomes TAS with ``density``, the ISA density
+    above by default; flight.max_operating_altitude is kept)."""
     inputs = condition_inputs(doc["envelope"], index)
     single = copy.deepcopy(doc)
     del single["envelope"]
@@ -77,13 +78,15 @@ def single_run_doc(doc: dict, index: int) -> dict:
     if "speed" in speed:
         tas = speed["speed"]
     else:
-        rho = isa_troposphere_density(quantity(inputs["altitude"]))
+        rho = density(quantity(inputs["altitude"]))
         tas = f"{quantity(speed['equivalent_airspeed']) * math.sqrt(1.225 / rho)!r} m/s"
     single["flight"] = {
         "speed": tas,
         "altitude": inputs["altitude"],
         "speed_point": speed["speed_point"],
     }
+    if "max_operating_altitude" in doc["flight"]:  # Z_mo of F_g (25.341(a)(6))
+        single["flight"]["max_operating_altitude"] = doc["flight"]["max_operating_altitude"]
     single["derivatives"].update({k: v for k, v in inputs["loading"].items() if k != "name"})
     return single
 

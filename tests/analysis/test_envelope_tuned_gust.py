@@ -24,7 +24,7 @@ from gustreport.analysis.envelope import (
 )
 from gustreport.errors import CaseError
 from gustreport.output.serialize import csv_table
-from tests.analysis.test_envelope import condition_inputs, quantity
+from tests.analysis.test_envelope import single_run_doc as envelope_single_run_doc
 from tests.conftest import CASES, write_case
 
 JET = CASES / "executive-jet-envelope.yaml"
@@ -61,28 +61,10 @@ def isa_density(h_m: float) -> float:
 
 
 def single_run_doc(doc: dict, index: int) -> dict:
-    """The case file at one envelope condition as an ordinary case file: its altitude
-    (ISA), TAS (an EAS converted here), mass and loading; everything else, with the
-    design weights, Z_mo and the tuned-gust basis, as the case file gives it."""
-    inputs = condition_inputs(doc["envelope"], index)
-    single = copy.deepcopy(doc)
-    del single["envelope"]
-    single["id"] = f"cond-{index}"
-    single["aircraft"]["mass"] = inputs["mass"]
-    speed = inputs["speed"]
-    if "speed" in speed:
-        tas = speed["speed"]
-    else:
-        rho = isa_density(quantity(inputs["altitude"]))
-        tas = f"{quantity(speed['equivalent_airspeed']) * math.sqrt(1.225 / rho)!r} m/s"
-    single["flight"] = {
-        "speed": tas,
-        "altitude": inputs["altitude"],
-        "speed_point": speed["speed_point"],
-        "max_operating_altitude": doc["flight"]["max_operating_altitude"],
-    }
-    single["derivatives"].update({k: v for k, v in inputs["loading"].items() if k != "name"})
-    return single
+    """The case file at one envelope condition as an ordinary case file
+    (tests/analysis/test_envelope.py: its altitude, TAS from an EAS with the ISA above,
+    mass and loading); the design weights, Z_mo and the tuned-gust basis as given."""
+    return envelope_single_run_doc(doc, index, density=isa_density)
 
 
 def tuned_values(r) -> dict[str, float]:

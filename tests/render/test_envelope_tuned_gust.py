@@ -60,6 +60,7 @@ def test_critical_tuned_conditions_are_listed(jet):
     svg = _svg_texts(html)
     assert "tunedgust(25.341(a))" in svg and "critical,tuned" in svg
     assert "dotted" in text and "triangles" in text
+    assert "tuned gust dotted; the critical condition of each design value is marked" in html
 
 
 def test_conditions_without_tuned_values_are_grouped(jet):
