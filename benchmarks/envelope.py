@@ -15,7 +15,15 @@ read from a case file written here (so reading the block is timed too), and time
 The memory figure that matters is the growth per condition between the two sizes (the
 chunk's intermediate arrays are a constant).
 
-    .venv/bin/python benchmarks/envelope.py [--quick]
+Then the tuned discrete gust of 25.341(a) (``regulation.tuned_gust``), on the executive
+jet of cases/executive-jet-envelope.yaml at 132 and 528 conditions (132 with
+``--quick``): the envelope with and without the tuned gust, their difference per
+condition (the tuned gust's cost), beside a sample of the same conditions run one by one
+through the single run's tuned-gust stage (``tuned_gust_values``: its search,
+``tuned_gust_response``, timed inside it, and the whole stage, which also computes the
+report's histories), and the peak memory of the evaluation at both sizes.
+
+    .venv/bin/python benchmarks/envelope.py [--quick] [--tuned]   (--tuned: that part only)
 """
 
 from __future__ import annotations
@@ -115,6 +123,77 @@ def measure(path: Path, repeat: int) -> tuple[int, int]:
     return n, peak
 
 
+def jet_file(folder: Path, altitudes: int, tuned: bool = True) -> Path:
+    """The jet with ``altitudes`` altitudes from 0 to 20,000 ft (12 conditions each)."""
+    doc = yaml.safe_load((ROOT / "cases" / "executive-jet-envelope.yaml").read_text())
+    step = 20000 / (altitudes - 1)
+    doc["envelope"]["altitude_range"] = {"from": "0 ft", "to": "20000 ft", "step": f"{step!r} ft"}
+    if not tuned:
+        del doc["regulation"]["tuned_gust"]
+    path = folder / f"jet-{altitudes}-{'tuned' if tuned else 'plain'}.yaml"
+    path.write_text(yaml.safe_dump(doc, sort_keys=False))
+    return path
+
+
+def measure_tuned(folder: Path, altitudes: int, sampled: int = 6) -> tuple[int, int]:
+    """The tuned gust's cost per condition in the envelope beside the single run's."""
+    from gustreport.analysis.single import setup_planes
+    from gustreport.analysis.tuned_gust import tuned_gust_values
+
+    case = load_case(jet_file(folder, altitudes))
+    plain = load_case(jet_file(folder, altitudes, tuned=False))
+    n = case.envelope.size
+    t_tuned, c_tuned, result = best_of(1, lambda: evaluate_envelope(case))
+    t_plain, c_plain, _ = best_of(2, lambda: evaluate_envelope(plain))
+    sample = list(conditions(case))[:: max(1, n // sampled)]
+
+    from gustreport.core import tuned_gust as tg
+
+    search = [0.0, 0.0]  # wall, CPU inside the single run's search (no histories)
+    response = tg.tuned_gust_response
+
+    def timed(*args: object, **kwargs: object) -> object:
+        w, c = time.perf_counter(), time.process_time()
+        try:
+            return response(*args, **kwargs)
+        finally:
+            search[0] += time.perf_counter() - w
+            search[1] += time.process_time() - c
+
+    def loop() -> None:
+        for c in sample:
+            cc = condition_case(case, c)
+            s = setup_planes(cc, cc.flight)
+            tuned_gust_values(cc, s.long_d, s.lat_d)
+
+    tg.tuned_gust_response = timed  # type: ignore[assignment]
+    try:
+        t_one, c_one, _ = best_of(1, loop)
+    finally:
+        tg.tuned_gust_response = response  # type: ignore[assignment]
+    t_one, c_one = t_one / len(sample), c_one / len(sample)
+    t_search, c_search = search[0] / len(sample), search[1] / len(sample)
+    tracemalloc.start()
+    evaluate_envelope(case)
+    _, peak = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    per, c_per = (t_tuned - t_plain) / n, (c_tuned - c_plain) / n
+    computed = int(np.count_nonzero(np.isfinite(result.rows.column("tuned_delta_n"))))
+    print(f"\ntuned gust, {n:,} conditions ({computed} with values)")
+    print(f"  envelope with the tuned gust: {t_tuned:8.2f} s  (CPU {c_tuned:.2f} s); "
+          f"without: {t_plain:.3f} s (CPU {c_plain:.3f} s)")  # fmt: skip
+    print(f"  tuned gust per condition, envelope:      {per * 1e3:7.1f} ms "
+          f"(CPU {c_per * 1e3:.1f} ms)")  # fmt: skip
+    print(f"  single run's search (tuned_gust_response): {t_search * 1e3:5.1f} ms (CPU "
+          f"{c_search * 1e3:.1f} ms; {len(sample)} sampled)")  # fmt: skip
+    print(f"  single run's whole tuned-gust stage:     {t_one * 1e3:7.1f} ms (CPU "
+          f"{c_one * 1e3:.1f} ms; with the report's histories)")  # fmt: skip
+    print(f"  ratio (single-run search / envelope): {t_search / per:.2f}x "
+          f"(CPU time: {c_search / c_per:.2f}x)")  # fmt: skip
+    print(f"  peak memory of the evaluation: {peak / 2**20:.1f} MB (tracemalloc)")
+    return n, peak
+
+
 def main() -> None:
     quick = "--quick" in sys.argv
     print(f"machine: {platform.processor() or platform.machine()}; Python "
@@ -124,11 +203,19 @@ def main() -> None:
 
     peaks = []
     with tempfile.TemporaryDirectory() as tmp:
-        for altitudes in (556,) if quick else (556, 5556):
+        for altitudes in () if "--tuned" in sys.argv else (556,) if quick else (556, 5556):
             peaks.append(measure(case_file(Path(tmp), altitudes), repeat=3))
     if len(peaks) == 2:
         (n1, p1), (n2, p2) = peaks
         print(f"\nmemory growth: {(p2 - p1) / (n2 - n1):,.0f} bytes per condition "
+              f"(peak {p1 / 2**20:.1f} MB at {n1:,}, {p2 / 2**20:.1f} MB at {n2:,})")  # fmt: skip
+    tuned = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for altitudes in (11,) if quick else (11, 44):
+            tuned.append(measure_tuned(Path(tmp), altitudes))
+    if len(tuned) == 2:
+        (n1, p1), (n2, p2) = tuned
+        print(f"\ntuned gust memory growth: {(p2 - p1) / (n2 - n1):,.0f} bytes per condition "
               f"(peak {p1 / 2**20:.1f} MB at {n1:,}, {p2 / 2**20:.1f} MB at {n2:,})")  # fmt: skip
 
 
