@@ -242,3 +242,19 @@ def test_gust_derivatives_reach_every_condition(tmp_path):
         for key, expected in tuned_values(r).items():
             assert result.rows[i][key] == pytest.approx(expected, rel=1e-9, abs=0.0), (i, key)
         assert result.rows[i]["tuned_delta_n"] != without.rows[i]["tuned_delta_n"]
+
+
+def test_chunks_on_worker_processes_give_the_same_table(jet, monkeypatch):
+    """The tuned gust's chunks evaluated by worker processes (the case and the chunk
+    results pickled, as for --scheduler) fill the same table as the serial run."""
+    import concurrent.futures as cf
+
+    from gustreport.analysis import envelope
+
+    _, case, serial = jet
+    monkeypatch.setattr(envelope, "TUNED_CHUNK", 10)  # 36 conditions: 4 chunks
+    with cf.ProcessPoolExecutor(max_workers=2) as pool:
+        result = evaluate_envelope(case, executor=pool)
+    assert result.rows.columns == serial.rows.columns
+    assert list(result.rows) == list(serial.rows)
+    assert result.critical == serial.critical
