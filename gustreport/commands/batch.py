@@ -88,12 +88,14 @@ def warm_up() -> None:
 def run_one(path: str, out_dir: str, pdf: bool, strict: bool = False) -> CaseOutcome:
     """Run one case file end to end; never raises (the outcome says what happened).
     With ``strict`` a case with warnings is invalid and nothing of it is written."""
+    case = None
     try:
         with paused_collection():
             case = load_case(path)
             run = run_case(case, out_dir, pdf=pdf, strict=strict)
     except CaseError as exc:
-        return CaseOutcome(path, "invalid", message=str(exc))
+        # a case refused after it was read (--strict, an unstable mode) keeps its id
+        return CaseOutcome(path, "invalid", case.id if case is not None else None, message=str(exc))
     except Exception:  # an internal error: keep the traceback for the bug report
         return CaseOutcome(path, "error", message=traceback.format_exc())
     return CaseOutcome(
@@ -240,6 +242,7 @@ def run_batch(
 
     def fail(i: int, reason: str) -> CaseOutcome:
         path = str(paths[i])
+        abandoned([i])  # a worker that died mid-case left its staging folder and lock
         return CaseOutcome(path, "error", ids.get(path), message=reason)
 
     def abandoned(indices: list[int]) -> None:  # workers ended mid-case: their leftovers
@@ -442,7 +445,7 @@ def _table_message(row: dict[str, Any]) -> list[str]:
     message = row["message"]
     if row["status"] in ("ok", "skipped") or not message:
         return []
-    if row["status"] == "error":
+    if row["status"] == "error" and message.startswith("Traceback"):
         return [message.splitlines()[-1] + "  (traceback above)"]
     return message.splitlines()
 

@@ -83,6 +83,29 @@ def test_a_killed_worker_fails_only_its_case_and_the_others_finish(tmp_path, mon
     assert not [p for p in out.iterdir() if p.name.startswith(".")]
 
 
+def test_a_worker_killed_while_writing_leaves_nothing_and_is_not_called_a_traceback(
+    tmp_path, monkeypatch
+):
+    """SIGKILL inside the folder swap of case-1 (its lock held, its staging folder
+    written): the batch removes both, and the console row gives the reason, not a
+    pointer to a traceback that was never printed."""
+    real = folder_module._write_synced
+
+    def killed_writing_case_1(path, data):  # runs in the forked workers
+        if path.parent.name.startswith(".case-1"):
+            os.kill(os.getpid(), signal.SIGKILL)
+        return real(path, data)
+
+    monkeypatch.setattr(folder_module, "_write_synced", killed_writing_case_1)
+    out = tmp_path / "out"
+    outcomes = run_batch(cases(tmp_path, 3), out, pdf=False, jobs=2)
+    assert [o.status for o in outcomes] == ["ok", "error", "ok"]
+    assert "killed by SIGKILL" in outcomes[1].message
+    assert not [p for p in out.iterdir() if p.name.startswith(".")]  # staging, lock
+    table = batch.summary_table(outcomes)
+    assert "traceback above" not in table and "killed by SIGKILL" in table
+
+
 def test_a_full_disk_while_the_summary_is_written_is_an_os_error(tmp_path, monkeypatch, run_cli):
     real = folder_module._write_synced
 
@@ -136,21 +159,25 @@ def processes_mentioning(text: str) -> list[int]:
 
 
 def test_a_double_ctrl_c_ends_a_parallel_batch_within_seconds(tmp_path):
+    """Ctrl-C at a terminal signals the whole process group (workers too). Eight cases on
+    two workers: two running, one queued, the rest cancelled, which is where CPython
+    before 3.12 (gh-107219) printed an InvalidStateError traceback."""
     started = tmp_path / "started"
     started.mkdir()
     out = tmp_path / "out"
-    paths = [str(p) for p in cases(tmp_path, 4)]
+    paths = [str(p) for p in cases(tmp_path, 8)]
     args = ["run", *paths, "--out", str(out), "--no-pdf", "--jobs", "2"]
     proc = subprocess.Popen([sys.executable, "-c", DRIVER, str(started), *args], cwd=ROOT,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)  # fmt: skip
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)  # fmt: skip
     deadline = time.monotonic() + 120
     while len(list(started.iterdir())) < 2 or not (out / "case-0" / "results.yaml").exists():
         assert proc.poll() is None, proc.communicate()
         assert time.monotonic() < deadline, "the slow cases did not start"
         time.sleep(0.05)
-    proc.send_signal(signal.SIGINT)
+    os.killpg(proc.pid, signal.SIGINT)
     time.sleep(0.5)
-    proc.send_signal(signal.SIGINT)
+    os.killpg(proc.pid, signal.SIGINT)
     start = time.monotonic()
     try:
         _, stderr = proc.communicate(timeout=30)
@@ -164,6 +191,6 @@ def test_a_double_ctrl_c_ends_a_parallel_batch_within_seconds(tmp_path):
     assert processes_mentioning(str(out)) == []  # no worker left behind
     rows = summary(out)
     assert [(r["id"], r["status"]) for r in rows] == [
-        ("case-0", "ok"), ("case-1", "not run"), ("case-2", "not run"), ("case-3", "not run"),
+        ("case-0", "ok"), *((f"case-{i}", "not run") for i in range(1, 8)),
     ]  # fmt: skip
     assert not [p for p in out.iterdir() if p.name.startswith(".")]  # staging, locks
