@@ -23,6 +23,7 @@ from typing import Any
 
 from gustreport.case import load_case
 from gustreport.commands import pool
+from gustreport.commands.common import paused_collection
 from gustreport.commands.pipeline import run_case, strict_refusal
 from gustreport.errors import CaseError
 from gustreport.output.folder import (
@@ -89,8 +90,9 @@ def run_one(path: str, out_dir: str, pdf: bool, strict: bool = False) -> CaseOut
     With ``strict`` a case with warnings is invalid and nothing of it is written."""
     case = None
     try:
-        case = load_case(path)
-        run = run_case(case, out_dir, pdf=pdf, strict=strict)
+        with paused_collection():
+            case = load_case(path)
+            run = run_case(case, out_dir, pdf=pdf, strict=strict)
     except CaseError as exc:
         # a case refused after it was read (--strict, an unstable mode) keeps its id
         return CaseOutcome(path, "invalid", case.id if case is not None else None, message=str(exc))
