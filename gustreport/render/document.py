@@ -243,9 +243,3 @@ def chart(svg: str, name: str, number: int, caption: str, alt: str) -> dict[str,
         "caption": caption,
         "alt": alt,
     }
-
-
-def weasyprint_version() -> str:
-    from gustreport.render.pdf import weasyprint_module
-
-    return f"WeasyPrint {weasyprint_module().__version__}"

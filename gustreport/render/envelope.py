@@ -25,10 +25,14 @@ from gustreport.render.document import (
     environment,
     page_head,
     report_datetime,
-    weasyprint_version,
 )
 from gustreport.render.figures import envelope_figure_text
-from gustreport.render.pdf import YAML_MIME, case_file_bytes, render_archival_pdf
+from gustreport.render.pdf import (
+    YAML_MIME,
+    case_file_bytes,
+    render_archival_pdf,
+    weasyprint_version,
+)
 from gustreport.render.summary import speed_point
 from gustreport.version import __version__
 

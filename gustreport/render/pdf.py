@@ -97,6 +97,11 @@ class RefusedURLError(RuntimeError):
     """The report asked for a resource the URL fetcher must not serve."""
 
 
+def weasyprint_version() -> str:
+    """``WeasyPrint <version>``, as the documents' identification names the renderer."""
+    return f"WeasyPrint {weasyprint_module().__version__}"
+
+
 def make_url_fetcher() -> Any:
     """A WeasyPrint URL fetcher that serves ``data:`` URIs and packaged templates only."""
     weasyprint = weasyprint_module()

@@ -45,11 +45,15 @@ from gustreport.render.document import (
     page_head,
     report_datetime,
     unit_text,
-    weasyprint_version,
 )
 from gustreport.render.figures import figure_texts
 from gustreport.render.paper import paper_sample, references
-from gustreport.render.pdf import YAML_MIME, case_file_bytes, render_archival_pdf
+from gustreport.render.pdf import (
+    YAML_MIME,
+    case_file_bytes,
+    render_archival_pdf,
+    weasyprint_version,
+)
 from gustreport.render.tuned_gust import tuned_gust_view
 from gustreport.render.vn import vn_view
 

@@ -30,9 +30,8 @@ from gustreport.render.document import (
     stylesheet,
     svg_image,
     templates_folder,
-    weasyprint_version,
 )
-from gustreport.render.pdf import YAML_MIME, render_archival_pdf
+from gustreport.render.pdf import YAML_MIME, render_archival_pdf, weasyprint_version
 
 SECTIONS = (
     ("identification", "Identification of the two revisions"),
