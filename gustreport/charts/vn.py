@@ -11,7 +11,7 @@ import math
 from matplotlib.figure import Figure
 
 from gustreport.analysis.results import FlightEnvelopeResults
-from gustreport.charts.style import OKABE_ITO, figure, styled
+from gustreport.charts.style import OKABE_ITO, U_SIGMA, figure, styled
 from gustreport.charts.svg import figure_svg
 from gustreport.charts.units import SI, Presentation
 
@@ -72,7 +72,7 @@ def vn_figure(fe: FlightEnvelopeResults, units: Presentation = SI) -> Figure:
         ax.plot([x, x], fe.condition_n_discrete, "s", color=OKABE_ITO[1], ms=4.5,
                 label="case: discrete 1 ± Δn")  # fmt: skip
     ax.plot([x, x], fe.condition_n_continuous, "o", mfc="white", mec=OKABE_ITO[3], mew=1.2,
-            ms=5, label=r"case: continuous 1 ± $\bar{A}_n U_\sigma$")  # fmt: skip
+            ms=5, label=f"case: continuous 1 ± Āₙ·{U_SIGMA}")  # fmt: skip
     ax.set_xlim(0, max(V) * 1.04)
     bottom = min(-1.0, *(n for n in c.manoeuvre_lower + c.gust_lower if not math.isnan(n)))
     ax.set_ylim(bottom - 1.4, top * 1.15)  # room for the legend below the envelope
