@@ -201,3 +201,20 @@ def test_chart_text_is_typeset_and_in_the_reports_units(case_results) -> None:
                     assert marker not in plain, (name, mode, text)
                 for unit in forbidden:
                     assert unit not in plain, (name, mode, unit, text)
+
+
+def test_no_chart_label_uses_mathtext_accents():
+    r"""mathtext writes an accent (``\bar``, ``\hat``, ...) as a glyph of its own placed by
+    per-glyph positions, which the PDF renderer drew over the wrong letters ("Ā" of the
+    V-n legend): chart labels write the accented letter itself (Ā, ...)."""
+    import re
+
+    package = Path(__file__).resolve().parents[2] / "gustreport" / "charts"
+    accents = re.compile(r"\\(bar|hat|tilde|dot|ddot|vec|overline)\b")
+    found = [
+        f"{p.name}:{n}"
+        for p in sorted(package.glob("*.py"))
+        for n, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1)
+        if accents.search(line)
+    ]
+    assert found == []
