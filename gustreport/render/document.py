@@ -101,10 +101,15 @@ def unit_text(text: str) -> str:
     return _UNIT_PRODUCT.sub("·", out)
 
 
-_CASE_KEY = re.compile(
-    r"\b(?:schema|aircraft|derivatives|flight|turbulence|regulation|mission|envelope|report"
-    r"|document)(?:\.[A-Za-z0-9_]+)+|`[^`]+`"
-)
+@cache
+def _case_key() -> re.Pattern[str]:
+    """A dotted case key (its first part a top-level key of the case schema) or a
+    back-quoted text."""
+    from gustreport.case.schema import known_keys
+
+    tops = "|".join(sorted(map(re.escape, known_keys(())), key=len, reverse=True))
+    return re.compile(rf"\b(?:{tops})(?:\.[A-Za-z0-9_]+)+|`[^`]+`")
+
 _MESSAGE_WORDS = (
     (re.compile(r"sqrt\(([^()]*)\)"), r"(\1)^½"),
     (re.compile(r"\bak0\b"), "a k0"),
@@ -123,10 +128,12 @@ def message(text: Any) -> Markup:
 
     >>> str(message("aircraft.span_x not given: sqrt(I_zz/m) <used>, 3 kg/m^3"))
     '<code>aircraft.span_x</code> not given: (I<sub>zz</sub>/m)<sup>½</sup> &lt;used&gt;, 3 kg/m³'
+    >>> str(message("flight_envelope.VA not given"))
+    '<code>flight_envelope.VA</code> not given'
     """
     text = str(text)
     out, pos = [], 0
-    for m in _CASE_KEY.finditer(text):
+    for m in _case_key().finditer(text):
         out.append(_prose(text[pos : m.start()]))
         out.append(Markup("<code>{}</code>").format(m[0].strip("`")))
         pos = m.end()
