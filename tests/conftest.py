@@ -1,10 +1,16 @@
-"""Shared helpers: case files written on the fly, the command line run in-process."""
+"""Shared helpers: case files written on the fly, the command line run in-process, and
+the one way a test says that a tool it needs is missing (skip on a developer machine,
+fail under ``CI=true``)."""
 
 from __future__ import annotations
 
 import copy
+import importlib
+import os
+import shutil
 from pathlib import Path
-from typing import Any
+from types import ModuleType
+from typing import Any, NoReturn
 
 import pytest
 import yaml
@@ -70,3 +76,42 @@ def run_cli(capsys):
 
 def files_under(folder: Path) -> list[Path]:
     return sorted(p for p in folder.rglob("*") if p.is_file())
+
+
+# --------------------------------------------------------------------------------------
+# Tools a test needs: never a silent skip on CI
+# --------------------------------------------------------------------------------------
+
+
+def missing(what: str, how: str) -> NoReturn:
+    """A tool or package this test needs is missing: the test is skipped on a developer
+    machine and fails when ``CI=true`` (CI installs everything, so a green CI means every
+    test ran). Every skip for a missing tool goes through here."""
+    if os.environ.get("CI") == "true":
+        pytest.fail(f"{what} is missing and CI=true: {how}", pytrace=False)
+    pytest.skip(f"{what} is not installed ({how})")
+
+
+def need_tool(name: str, package: str) -> str:
+    """The path of the executable ``name`` (Debian package ``package``)."""
+    path = shutil.which(name)
+    if path is None:
+        missing(name, f"apt-get install {package}; .ci/run installs it")
+    return path
+
+
+def need_chromium() -> str:
+    """Debian's chromium, for the tests that open the HTML in a real browser."""
+    path = shutil.which("chromium") or shutil.which("chromium-browser")
+    if path is None:
+        missing("chromium", "apt-get install chromium; .ci/run installs it")
+    return path
+
+
+def need_module(name: str) -> ModuleType:
+    """Import a test dependency (playwright, distributed, pyarrow...): a missing one is
+    an incomplete ``pip install -e '.[test]'``."""
+    try:
+        return importlib.import_module(name)
+    except ImportError:
+        missing(f"the Python package {name.split('.')[0]}", "pip install -e '.[test]'")

@@ -181,3 +181,58 @@ def test_nothing_to_do_when_the_tools_are_there(tmp_path):
     done = subprocess.run(["/bin/bash", str(SCRIPT)], capture_output=True, text=True,
                           check=False, env={"PATH": str(fake)})  # fmt: skip
     assert (done.returncode, done.stdout, done.stderr) == (0, "", "")
+
+
+# --------------------------------------------------------------------------------------
+# A green CI means every test ran: a skip for a missing tool fails under CI=true
+# --------------------------------------------------------------------------------------
+
+
+def test_a_missing_tool_skips_here_and_fails_under_ci(monkeypatch):
+    from tests import conftest
+
+    monkeypatch.setenv("PATH", "/nonexistent")
+    monkeypatch.delenv("CI", raising=False)
+    with pytest.raises(pytest.skip.Exception, match="pdftotext is not installed"):
+        conftest.need_tool("pdftotext", "poppler-utils")
+    with pytest.raises(pytest.skip.Exception):
+        conftest.need_chromium()
+    with pytest.raises(pytest.skip.Exception, match="no_such_package"):
+        conftest.need_module("no_such_package.sub")
+    monkeypatch.setenv("CI", "true")
+    calls = (
+        lambda: conftest.need_tool("pdftotext", "poppler-utils"),
+        conftest.need_chromium,
+        lambda: conftest.need_module("no_such_package"),
+    )
+    for call in calls:
+        with pytest.raises(pytest.fail.Exception, match="CI=true"):
+            call()
+
+
+def test_every_skip_for_a_missing_tool_goes_through_the_conftest_helpers():
+    """No test skips on its own (``pytest.skip``, ``pytest.importorskip``,
+    ``pytest.xfail``, ``@pytest.mark.skip``): each goes through ``tests/conftest.py``'s
+    ``missing``, which fails under CI=true. A ``skipif`` on the platform (not a missing
+    tool) is allowed."""
+    import ast
+
+    banned = {"skip", "importorskip", "xfail"}
+    offenders = []
+    for path in sorted((ROOT / "tests").rglob("*.py")):
+        if path.name == "conftest.py":
+            continue
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        exceptions = {id(n.value) for n in ast.walk(tree)
+                      if isinstance(n, ast.Attribute) and n.attr == "Exception"}  # fmt: skip
+        for node in ast.walk(tree):
+            if not isinstance(node, ast.Attribute) or node.attr not in banned:
+                continue
+            if id(node) in exceptions:  # pytest.skip.Exception: catching, not skipping
+                continue
+            base = node.value
+            named = isinstance(base, ast.Name) and base.id == "pytest"
+            marked = isinstance(base, ast.Attribute) and base.attr == "mark"
+            if named or (marked and node.attr == "skip"):
+                offenders.append(f"{path.relative_to(ROOT)}:{node.lineno}")
+    assert not offenders, offenders

@@ -4,10 +4,8 @@ from __future__ import annotations
 
 import csv
 
-import pytest
-
 from gustreport.commands.batch import run_batch
-from tests.conftest import CASES, files_under, sample_doc, write_case
+from tests.conftest import CASES, files_under, need_module, sample_doc, write_case
 
 
 def three_cases(folder, bad_middle=False):
@@ -70,7 +68,7 @@ def test_parallel_and_serial_give_the_same_bytes(tmp_path):
 
 
 def test_dask_local_cluster_gives_the_same_results(tmp_path):
-    distributed = pytest.importorskip("distributed")
+    distributed = need_module("distributed")
     paths = three_cases(tmp_path)
     local = run_batch(paths, tmp_path / "local", pdf=False, jobs=1)
     with distributed.LocalCluster(

@@ -5,25 +5,17 @@ with outputs identical to the run on this machine."""
 from __future__ import annotations
 
 import copy
-import importlib
-import os
 
-import pytest
 import yaml
 
 from gustreport.analysis import envelope
-from tests.conftest import CASES, write_case
+from tests.conftest import CASES, need_module, write_case
 
 
 def require(module: str):
     """Import ``module``, or skip the test where it is missing: never under CI=true,
     where a missing test dependency must fail instead of passing silently."""
-    try:
-        return importlib.import_module(module)
-    except ImportError:
-        if os.environ.get("CI") == "true":
-            pytest.fail(f"{module} is needed by this test and CI=true: install gustreport[test]")
-        pytest.skip(f"{module} is not installed")
+    return need_module(module)
 
 
 def test_dask_cluster_of_processes_gives_identical_outputs(tmp_path, run_cli, monkeypatch):

@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import hashlib
 import os
-import shutil
 import subprocess
 from pathlib import Path
 
@@ -15,19 +14,14 @@ import pytest
 from gustreport.commands import review as review_command
 from gustreport.output.folder import MANIFEST_FILE, REVIEW_HTML, REVIEW_PDF
 from gustreport.render import review as review_render
-from tests.conftest import SAMPLE, files_under
+from tests.conftest import SAMPLE, files_under, need_tool
 from tests.conftest import edited_sample as edited
 
 COMMIT_DATE = "2026-01-02T03:04:05+00:00"
 
 
 def need_git() -> str:
-    git = shutil.which("git")
-    if git is None:
-        if os.environ.get("CI") == "true":
-            pytest.fail("git is not installed")
-        pytest.skip("git is not installed")
-    return git
+    return need_tool("git", "git")
 
 
 @pytest.fixture

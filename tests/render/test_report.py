@@ -31,6 +31,7 @@ from gustreport.output.folder import OutputFolder
 from gustreport.render.document import fmt, report_datetime, sym, templates_folder
 from gustreport.render.pdf import RefusedURLError, make_url_fetcher, render_archival_pdf
 from gustreport.render.report import render_documents, render_report, shown_sections
+from tests.conftest import need_chromium, need_module, need_tool
 
 TEMPLATES = templates_folder()
 
@@ -55,18 +56,8 @@ def _section_titles(case, results, verification: bool = False) -> list[str]:
     return [t for _, t in shown_sections(case, results, verification or None)]
 
 
-def _missing(what: str) -> None:
-    """Skip on a developer machine without the tool; fail on CI, which installs it."""
-    if os.environ.get("CI") == "true":
-        pytest.fail(f"{what} is missing on CI (.ci/run installs it)")
-    pytest.skip(f"{what} is not installed; .ci/run installs it")
-
-
 def _need(tool: str) -> str:
-    path = shutil.which(tool)
-    if path is None:
-        _missing(f"{tool} (poppler-utils)")
-    return path
+    return need_tool(tool, "poppler-utils")
 
 
 class _Env:
@@ -416,9 +407,8 @@ def test_values_not_computed_are_said_so(sample: dict, tmp_path: Path, quick_cha
 
 
 def test_html_in_headless_chromium_has_no_errors_and_shows_the_charts(sample: dict) -> None:
-    if CHROMIUM is None:
-        _missing("chromium (Debian package 'chromium')")
-    sync_api = pytest.importorskip("playwright.sync_api")
+    need_chromium()
+    sync_api = need_module("playwright.sync_api")
     from PIL import Image
 
     problems: list[str] = []

@@ -14,7 +14,6 @@ import dataclasses
 import html as html_lib
 import os
 import re
-import shutil
 import subprocess
 from pathlib import Path
 
@@ -30,7 +29,7 @@ from gustreport.commands.pipeline import run_case
 from gustreport.output.serialize import csv_table
 from gustreport.render.document import report_datetime
 from gustreport.render.report import render_documents
-from tests.conftest import CASES, sample_doc, write_case
+from tests.conftest import CASES, need_tool, sample_doc, write_case
 
 EPOCH = "1765000000"
 LBF = 0.45359237 * 9.80665  # N, exact
@@ -38,12 +37,7 @@ FT = 0.3048
 
 
 def _need(tool: str) -> str:
-    path = shutil.which(tool)
-    if path is None:
-        if os.environ.get("CI") == "true":
-            pytest.fail(f"{tool} (poppler-utils) is missing on CI")
-        pytest.skip(f"{tool} (poppler-utils) is not installed; .ci/run installs it")
-    return path
+    return need_tool(tool, "poppler-utils")
 
 
 def _pages_text(pdf: Path) -> list[str]:

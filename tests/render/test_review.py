@@ -9,7 +9,6 @@ fails when ``CI=true``.
 from __future__ import annotations
 
 import io
-import os
 import re
 import shutil
 import subprocess
@@ -22,7 +21,7 @@ from gustreport.analysis.review import NO_CHANGE, review_cases
 from gustreport.output.serialize import results_yaml
 from gustreport.render.document import report_datetime
 from gustreport.render.review import SECTIONS, percent, render_review, render_review_documents
-from tests.conftest import SAMPLE, edited_sample
+from tests.conftest import SAMPLE, edited_sample, missing, need_module
 
 EPOCH = "1765000000"  # 2025-12-06T05:46:40Z
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
@@ -32,10 +31,7 @@ MARKUP_TITLE = '<script>alert("x")</script><img src="file:///etc/passwd"> {{ 7 *
 def need(tool: str | None, what: str) -> str:
     """The tool's path; a skip without it, a failure on CI (``CI=true``)."""
     if tool is None:
-        message = f"{what} is not installed; .ci/run installs it"
-        if os.environ.get("CI") == "true":
-            pytest.fail(message)
-        pytest.skip(message)
+        missing(what, ".ci/run installs it")
     return tool
 
 
@@ -174,7 +170,7 @@ def test_relative_changes_are_signed_percentages():
 
 def test_html_in_headless_chromium_has_no_errors_and_shows_the_charts(changed):
     executable = need(CHROMIUM, "chromium (Debian package 'chromium')")
-    sync_api = pytest.importorskip("playwright.sync_api")
+    sync_api = need_module("playwright.sync_api")
     from PIL import Image
 
     page_url = (changed["folder"] / "review.html").as_uri()
