@@ -8,6 +8,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 import gustreport
 
 PACKAGE = Path(gustreport.__file__).parent
@@ -52,24 +54,66 @@ def test_every_stage_is_a_known_layer():
     assert top == SHARED | {"__init__", "__main__"}
 
 
-def test_no_stage_imports_a_later_stage():
+def upward_imports(path: Path, rel: Path) -> list[str]:
+    """The imports of ``path`` (at ``rel`` in the package) that reach a later stage, or
+    that a core module makes of anything outside the core."""
     problems = []
+    own = LAYERS.index(rel.parts[0])
+    for module in imported_modules(path):
+        if not module.startswith("gustreport."):
+            continue
+        stage = stage_of(module)
+        if stage in SHARED or stage == "templates":
+            if own == 0:
+                problems.append(f"{rel}: the core imports {module}")
+            continue
+        if stage in LAYERS and LAYERS.index(stage) > own:
+            problems.append(f"{rel} ({rel.parts[0]}) imports {module} ({stage})")
+    return problems
+
+
+def test_no_stage_imports_a_later_stage():
+    """Every stage, not only the core: each module of each stage against LAYERS."""
+    problems = []
+    checked = set()
     for path in package_modules():
         rel = path.relative_to(PACKAGE)
         if len(rel.parts) == 1:
             continue  # __init__ (lazy entry points), __main__, errors, version
-        own = LAYERS.index(rel.parts[0])
-        for module in imported_modules(path):
-            if not module.startswith("gustreport."):
-                continue
-            stage = stage_of(module)
-            if stage in SHARED or stage == "templates":
-                if own == 0:
-                    problems.append(f"{rel}: the core imports {module}")
-                continue
-            if stage in LAYERS and LAYERS.index(stage) > own:
-                problems.append(f"{rel} ({rel.parts[0]}) imports {module} ({stage})")
+        checked.add(rel.parts[0])
+        problems += upward_imports(path, rel)
     assert not problems, "\n".join(problems)
+    assert checked == set(LAYERS)
+
+
+def test_no_relative_imports():
+    """The layer check reads absolute imports; a relative one (``from ..render import``)
+    would pass it unseen, so there are none."""
+    relative = []
+    for path in package_modules():
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        relative += [f"{path.relative_to(PACKAGE)}:{n.lineno}" for n in ast.walk(tree)
+                     if isinstance(n, ast.ImportFrom) and n.level > 0]  # fmt: skip
+    assert not relative, relative
+
+
+@pytest.mark.parametrize(
+    ("stage", "line", "found"),
+    [
+        ("output", "from gustreport.render.pdf import render_archival_pdf", True),
+        ("case", "import gustreport.analysis.single", True),
+        ("charts", "def f():\n    from gustreport.commands import cli", True),
+        ("core", "from gustreport.errors import CaseError", True),
+        ("render", "from gustreport.charts.case import report_figures", False),
+        ("analysis", "from gustreport.case.model import Case", False),
+    ],
+)
+def test_the_layer_check_finds_an_upward_import(tmp_path, stage, line, found):
+    """The check itself can fail: a module importing a later stage (at the top or inside
+    a function) is reported, one importing an earlier stage is not."""
+    module = tmp_path / "probe.py"
+    module.write_text(line + "\n", encoding="utf-8")
+    assert bool(upward_imports(module, Path(stage, "probe.py"))) is found
 
 
 def test_shared_modules_import_no_stage():

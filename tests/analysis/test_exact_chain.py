@@ -3,7 +3,9 @@
 Written from docs/method.md in mpmath at 30 digits, sharing no code with the package:
 dimensional derivatives (Eqs. 5, 13), modes (Eqs. 9, 15), C_2, the response
 integrals (Eq. 19) by mpmath quadrature, and Eqs. 20-23. Tolerances: relative 1e-10 on
-the algebraic steps, 1e-8 on the integrals and on everything built from them.
+the algebraic steps and 1e-11 on the integrals and everything built from them (the
+integrals reach 5.6e-13 against 30-digit references, core/integrals.py; measured here:
+1.6e-13 worst, on R_0).
 """
 
 from __future__ import annotations
@@ -138,7 +140,7 @@ def close(x, ref, tol):
 
 
 ALGEBRAIC = 1e-10
-INTEGRAL = 1e-8
+INTEGRAL = 1e-11
 
 
 def test_longitudinal_algebraic_steps(both):

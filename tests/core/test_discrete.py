@@ -35,10 +35,17 @@ def far23():
 
 
 def test_498_is_the_rounded_si_constant():
-    # 498 = 2/(rho0 [slug/ft^3] * 1.6878 [ft/s per kt]); unrounded it is 498.536...
-    exact = 2.0 / (RHO0_SLUG * FPS_PER_KT)
+    """The package's constants are their definitions (exact foot and knot, ISA sea-level
+    density, standard gravity), and with them the Pratt formula's 498 [kt ft^3/(s slug)]
+    of 23.341(c) is 2/(ρ0 [slug/ft^3] · 1.6878 [ft/s per kt]) = 498.54, which the
+    regulation prints truncated."""
+    assert (FT, KT, RHO0, G0) == (0.3048, 1852 / 3600, 1.225, 9.80665)
+    rho0_slug_ft3 = RHO0 * FT**3 / SLUG
+    assert rho0_slug_ft3 == pytest.approx(0.0023769, abs=5e-8)  # the textbook value
+    assert abs(FPS_PER_KT - 1.68781) < 5e-6
+    exact = 2.0 / (rho0_slug_ft3 * FPS_PER_KT)
     assert exact == pytest.approx(498.5365, abs=1e-4)
-    assert round(exact) in (498, 499)  # the regulation truncated rather than rounded
+    assert math.floor(exact) == 498 and exact - 498 > 0.5  # truncated, not rounded
 
 
 def test_pratt_hand_worked_english_units_equal_si():
@@ -133,18 +140,25 @@ def test_discrete_gust_consistent_with_parts(far23):
     )
     res = discrete_gust(far23, "VC", 7000.0, 7880.0, 31.8, 2.6, 5.17, 0.675, 244.0, tail=tail)
     assert isinstance(res, DiscreteGust)
-    ws = 7880.0 * G0 / 31.8
-    v_e = 244.0 * math.sqrt(0.675 / RHO0)
-    # Table 2 form: dn = q S a K_g alpha_de / W, q = rho0 Ve^2/2, alpha_de = U_de/Ve.
-    q = 0.5 * RHO0 * v_e**2
-    assert res.delta_n == pytest.approx(
-        q * 31.8 * 5.17 * res.K_g * res.U_de_mps / v_e / (7880.0 * G0), rel=1e-12
-    )
-    assert res.mu_g == pytest.approx(mass_ratio(ws, 0.675, 2.6, 5.17), rel=1e-14)
-    assert res.n_pos == pytest.approx(1 + res.delta_n)
-    assert res.n_neg == pytest.approx(1 - res.delta_n)
-    assert res.Y_vt_N == pytest.approx(q * 2.5 * 3.0 * res.K_gt * res.U_de_mps / v_e, rel=1e-12)
-    assert 0 < res.K_gt < 0.88
+    # Every expected value by hand from 23.341(c) and 23.443(c) (SI form), none from res.
+    W = 7880.0 * G0
+    ws = W / 31.8
+    h_ft = 7000.0 / 0.3048
+    U_de = (50.0 + (25.0 - 50.0) * (h_ft - 20000.0) / 30000.0) * 0.3048  # V_C, 23.333(c)
+    v_e = 244.0 * math.sqrt(0.675 / 1.225)
+    mu = 2 * ws / (0.675 * 2.6 * 5.17 * G0)
+    K_g = 0.88 * mu / (5.3 + mu)
+    dn = K_g * 1.225 * U_de * v_e * 5.17 / (2 * ws)
+    mu_t = 2 * W / (0.675 * 1.2 * G0 * 3.0 * 2.5) * (math.sqrt(69800 / 7880) / 5.0) ** 2
+    K_gt = 0.88 * mu_t / (5.3 + mu_t)
+    assert res.U_de_mps == pytest.approx(U_de, rel=1e-12)
+    assert res.mu_g == pytest.approx(mu, rel=1e-12)
+    assert res.K_g == pytest.approx(K_g, rel=1e-12)
+    assert res.delta_n == pytest.approx(dn, rel=1e-12)
+    assert (res.n_pos, res.n_neg) == pytest.approx((1 + dn, 1 - dn), rel=1e-12)
+    assert res.mu_gt == pytest.approx(mu_t, rel=1e-12)
+    assert res.K_gt == pytest.approx(K_gt, rel=1e-12)
+    assert res.Y_vt_N == pytest.approx(K_gt * 1.225 * U_de * v_e * 3.0 * 2.5 / 2, rel=1e-12)
 
     no_tail = discrete_gust(far23, "VC", 7000.0, 7880.0, 31.8, 2.6, 5.17, 0.675, 244.0)
     assert no_tail.mu_gt is None and no_tail.K_gt is None and no_tail.Y_vt_N is None

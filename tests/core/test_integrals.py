@@ -161,13 +161,18 @@ def test_independent_mpmath(point):
     np.testing.assert_allclose(got, ref, rtol=RTOL, atol=0)
 
 
-def test_paper_sample_values():
+def test_paper_sample_points_regression_guard():
+    """Regression guard, not an independent check: R_0..R_6 as this code computed them
+    at the paper sample's rounded points (commit of issue 17), to 1e-12. The independent
+    checks of the same points are the first four rows of ``INDEPENDENT`` (mpmath, in
+    this file); the paper's chart-read values are in tests/analysis/test_paper_sample.py.
+    A change here with those still passing is a change of the last digits only."""
     r = response_integrals(0.8 * 0.0362, 21.2, 0.292, 10.0)
-    assert r[1] == pytest.approx(0.160, abs=1e-3)
-    assert r[2] == pytest.approx(0.195, abs=1e-3)
-    assert r[3] == pytest.approx(1.08, abs=1e-2)
+    guard = [1.0460951215546892, 0.15971548099351213, 0.19521936184081126, 1.0839145000889445]
+    np.testing.assert_allclose(r, guard, rtol=1e-12, atol=0)
     lat = response_integrals(0.0163, 12.0, 0.0979, 10.0)
-    assert lat[1:] == pytest.approx([0.749, 0.818, 2.28], abs=1e-2)
+    guard = [1.6270155566858275, 0.7489701484419238, 0.8186512921550163, 2.2853638592215764]
+    np.testing.assert_allclose(lat, guard, rtol=1e-12, atol=0)
 
 
 # (c) shapes and broadcasting ---------------------------------------------------------
@@ -240,6 +245,11 @@ def test_r6_diverges_without_attenuation():
 
 # (f) memory for a large call -----------------------------------------------------------
 def test_million_points_memory_bounded():
+    """README, Performance: "a 10⁶-point call peaks near 70 MB". The result alone is
+    32 MB (10⁶ × 4 float64); the chunks (500,000 node values at a time) add about 28 MB
+    (60 MB measured with numpy 2.4): the bound is the README's figure plus 5 MB for
+    another numpy's temporaries, well below what one unchunked pass would need (10⁶ ×
+    138 nodes × 8 bytes = 1.1 GB per array)."""
     n = 1_000_000
     a = np.full(n, 0.03)
     tracemalloc.start()
@@ -249,7 +259,7 @@ def test_million_points_memory_bounded():
     finally:
         tracemalloc.stop()
     assert out.shape == (n, 4)
-    assert peak < 300e6, f"peak {peak / 1e6:.0f} MB"
+    assert 32e6 <= peak < 75e6, f"peak {peak / 1e6:.0f} MB"
     np.testing.assert_allclose(out[-1], response_integrals(0.03, 20.0, 0.3, 10.0), rtol=1e-14)
 
 
@@ -371,7 +381,9 @@ def test_heavily_damped_memory_bounded():
         _, peak = tracemalloc.get_traced_memory()
     finally:
         tracemalloc.stop()
-    assert peak < 300e6, f"peak {peak / 1e6:.0f} MB"
+    # the result is 3.2 MB; one chunk of the heavily damped scheme adds about 5 MB
+    # (8.4 MB measured): bounded by the chunk, not by the 10⁵ points
+    assert 3.2e6 <= peak < 15e6, f"peak {peak / 1e6:.0f} MB"
     np.testing.assert_allclose(out[-1], response_integrals(0.03, 20.0, 3.0, 10.0), rtol=1e-14)
 
 
