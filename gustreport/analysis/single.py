@@ -75,7 +75,7 @@ def analyze(case: Case) -> Results:
     """
     _check_convergence(case)
     fl = case.flight
-    with extreme_inputs_as_case_errors():
+    with extreme_inputs_as_case_errors(case):
         setup = setup_planes(case, fl)
         tb = case.turbulence
         longitudinal, lateral = planes_from_integrals(
@@ -280,16 +280,51 @@ def _keys(names: tuple[str, ...]) -> str:
 
 
 @contextmanager
-def extreme_inputs_as_case_errors() -> Iterator[None]:
+def extreme_inputs_as_case_errors(case: Case | None = None) -> Iterator[None]:
     """Overflow, division by zero or integrals outside their domain, met only with
-    inputs far from any airplane: an input error, not a crash."""
+    inputs far from any airplane: an input error, not a crash. With ``case``, the error
+    names the keys whose values are suspect (:func:`extreme_input_keys`)."""
     try:
         yield
     except (ArithmeticError, IntegralDomainError) as exc:
         raise CaseError(
             f"the inputs give no finite answer ({exc}); check the magnitudes and units of "
-            f"the aircraft, flight and derivative values"
+            f"the aircraft, flight and derivative values",
+            key=None if case is None else extreme_input_keys(case) or None,
         ) from None
+
+
+SI_MAGNITUDES = (1e-4, 1e10)
+"""Dimensional inputs in SI (m, m², kg, kg·m²) outside this window are far from any
+airplane (a 0.1 mm chord, a 10⁷ t mass): named as suspects when the method overflows."""
+
+MAX_SENSIBLE_ATTENUATION = 10.0
+"""The paper's a is 0.8; beyond 10 the unsteady-lift attenuation e^(−a k) is a typo."""
+
+
+def extreme_input_keys(case: Case) -> str:
+    """The case keys whose values can make the method overflow: derivatives outside
+    their usual range, attenuation factors above 10, and aircraft dimensions outside
+    ``SI_MAGNITUDES``."""
+    keys = [f"derivatives.{k}" for k in (*LONGITUDINAL_KEYS, *LATERAL_KEYS, *TAIL_KEYS)
+            if not _usual(case, k)]  # fmt: skip
+    tb = case.turbulence
+    keys += [f"turbulence.attenuation.{plane}"
+             for plane, a in (("vertical", tb.attenuation_vertical),
+                              ("lateral", tb.attenuation_lateral))
+             if a > MAX_SENSIBLE_ATTENUATION]  # fmt: skip
+    ac = case.aircraft
+    sized = [("aircraft", ac, ("mass_kg", "wing_area_m2", "mean_chord_m", "span_m",
+                                "pitch_inertia_kgm2", "yaw_inertia_kgm2"))]  # fmt: skip
+    if ac.vertical_tail is not None:
+        tail = ("area_m2", "mean_chord_m", "arm_m", "yaw_radius_of_gyration_m")
+        sized.append(("aircraft.vertical_tail", ac.vertical_tail, tail))
+    lo, hi = SI_MAGNITUDES
+    for prefix, block, names in sized:
+        for name in names:
+            if not lo <= abs(getattr(block, name)) <= hi:
+                keys.append(f"{prefix}.{name.rsplit('_', 1)[0]}")  # the unit suffix off
+    return ", ".join(keys)
 
 
 def planes(case: Case, fl: Flight) -> tuple[Longitudinal, Lateral]:

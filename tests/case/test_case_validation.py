@@ -162,14 +162,26 @@ CASES = {
         "regulation.flight_profile.R1",
         ["fraction"],
     ),
-    "extreme-Cm_alpha": (bad(derivatives__Cm_alpha=-1e30), "", ["no finite answer"]),
-    "extreme-Cn_beta": (bad(derivatives__Cn_beta=1e200), "", ["no finite answer"]),
+    "extreme-Cm_alpha": (
+        bad(derivatives__Cm_alpha=-1e30),
+        "derivatives.Cm_alpha",
+        ["no finite answer"],
+    ),
+    "extreme-Cn_beta": (
+        bad(derivatives__Cn_beta=1e200),
+        "derivatives.Cn_beta",
+        ["no finite answer"],
+    ),
     "extreme-attenuation": (
         bad(turbulence__attenuation={"vertical": 1e30, "lateral": 0.8}),
-        "",
+        "turbulence.attenuation.vertical",
         ["no finite answer", "ak0"],
     ),
-    "extreme-tail-arm": (bad(aircraft__vertical_tail__arm="1e-200 m"), "", ["no finite answer"]),
+    "extreme-tail-arm": (
+        bad(aircraft__vertical_tail__arm="1e-200 m"),
+        "aircraft.vertical_tail.arm",
+        ["no finite answer"],
+    ),
     "Z_mo-too-high": (
         bad(
             regulation__continuous="far25-amdt-25-141",
@@ -189,7 +201,8 @@ def test_bad_case_is_rejected(name, tmp_path, run_cli):
     status, _, stderr = run_cli("run", path, "--out", out, "--no-pdf")
     assert status == 2
     assert str(path) in stderr, stderr
-    assert key in stderr, stderr
+    assert key, name  # every rule names its key
+    assert f"error: {path}: {key}" in stderr, stderr  # the key right after the file
     for fragment in fragments:
         assert fragment in stderr, (fragment, stderr)
     assert "Traceback" not in stderr
