@@ -5,9 +5,10 @@ alone to a copy of the checkout, with the tests that must now kill it.
     .venv/bin/python scripts/known_mutants.py beta_max   # those whose name contains it
     .venv/bin/python scripts/known_mutants.py --list
 
-For each mutant the named tests are run first on the unmutated copy (they must pass: a
-test that fails anyway kills nothing) and then on the mutant (they must fail). The
-checkout itself is never modified. Exit status 0 when every mutant is killed, 1 otherwise.
+The named tests are run first, all together, on the unmutated copy (they must pass: a
+test that fails anyway kills nothing), then each mutant's tests on the mutant (they must
+fail). The checkout itself is never modified. Exit status 0 when every mutant is
+killed, 1 otherwise.
 """
 
 from __future__ import annotations
@@ -116,6 +117,14 @@ MUTANTS = (
         SWAP_EXCHANGE,
         "        elif all(os.replace(p, folder / p.name) or True for p in staging.iterdir()):",
         (f"{T_SWAP}::test_every_instant_of_the_swap_holds_one_whole_revision",),
+    ),
+    Mutant(
+        "writer-copyfile",
+        "results writer shutil.copyfile instead of os.replace (batch index.html, summary.csv)",
+        "gustreport/output/folder.py",
+        "        os.replace(tmp, path)\n    except OSError as exc:",
+        "        shutil.copyfile(tmp, path)\n    except OSError as exc:",
+        (f"{T_SWAP}::test_a_single_file_is_renamed_in_so_a_reader_keeps_the_old_file_whole",),
     ),
     Mutant(
         "envelope-eas-tas",
@@ -239,16 +248,18 @@ def main(argv: list[str]) -> int:
         copy = Path(tmp)
         copy_checkout(copy)
         check_imports_from(copy)
+        # the named tests, all at once on the unmutated copy: they must pass
+        every = tuple(dict.fromkeys(t for m in chosen for t in m.tests))
+        status, summary = run_tests(copy, every)
+        if status != 0:
+            print(f"the tests fail without a mutant: {summary}")
+            return 1
+        print(f"unmutated: {summary}")
         for m in chosen:
             target = copy / m.path
             original = target.read_text(encoding="utf-8")
             assert original.count(m.old) == 1, f"{m.name}: {m.old!r} not found once in {m.path}"
             start = time.monotonic()
-            status, summary = run_tests(copy, m.tests)
-            if status != 0:
-                print(f"{m.name}: the tests fail without the mutant: {summary}")
-                survivors.append(m.name)
-                continue
             target.write_text(original.replace(m.old, m.new), encoding="utf-8")
             try:
                 status, summary = run_tests(copy, m.tests)

@@ -26,7 +26,12 @@ import yaml
 
 import gustreport.output.folder as folder_module
 from gustreport.errors import CaseError
-from gustreport.output.folder import MANIFEST_FILE, PREVIOUS_MARK, OutputFolder
+from gustreport.output.folder import (
+    MANIFEST_FILE,
+    PREVIOUS_MARK,
+    OutputFolder,
+    write_file_atomically,
+)
 
 CALLS = [(os, "rename"), (os, "replace"), (os, "link"), (os, "unlink"), (os, "rmdir"),
          (shutil, "rmtree"), (shutil, "copyfile"), (shutil, "copytree"), (shutil, "move"),
@@ -151,3 +156,35 @@ def test_a_failure_inside_the_swap_leaves_the_previous_folder_whole(
         assert not [p for p in out.iterdir() if p.name.startswith(".case")], k
         outcomes.append(state)
     assert outcomes[0] == "A"  # the first operation failed: nothing of B is in place
+
+
+def test_a_single_file_is_renamed_in_so_a_reader_keeps_the_old_file_whole(tmp_path):
+    """``write_file_atomically`` (the batch's index.html and summary.csv) writes a new file
+    and renames it over the old one: a reader that opened the old file reads the old
+    bytes to the end, and the path names a new file. Copying over it (``shutil.copyfile``:
+    the same file truncated, then written) would hand that reader the new bytes."""
+    path = tmp_path / "index.html"
+    path.write_bytes(b"old " * 4096)
+    before = path.stat().st_ino
+    with path.open("rb") as reader:
+        write_file_atomically(path, b"new " * 8)
+        assert reader.read() == b"old " * 4096
+    assert path.read_bytes() == b"new " * 8
+    assert path.stat().st_ino != before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["index.html"]
+
+
+def test_a_failure_of_the_rename_leaves_the_old_file_and_no_temporary(tmp_path, monkeypatch):
+    """The rename made to fail (EIO): a CaseError naming the file, the old file whole,
+    no temporary file left beside it."""
+    path = tmp_path / "summary.csv"
+    path.write_bytes(b"old,table\n")
+
+    def failing_replace(src, dst):
+        raise OSError(errno.EIO, "injected", str(dst))
+
+    monkeypatch.setattr(os, "replace", failing_replace)
+    with pytest.raises(CaseError, match=r"summary\.csv"):
+        write_file_atomically(path, b"new,table\n")
+    assert path.read_bytes() == b"old,table\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["summary.csv"]
