@@ -4,7 +4,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 CASE   ?= cases/paper-sample.yaml
 
-.PHONY: report test lint bench charts clean system-packages
+.PHONY: report test lint bench charts clean system-packages mutation
 
 $(VENV)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -29,6 +29,17 @@ test: $(VENV)/.installed-test system-packages
 lint: $(VENV)/.installed-test
 	$(VENV)/bin/ruff check .
 	$(VENV)/bin/ruff format --check .
+
+# Mutation testing (docs/testing.md): mutmut over gustreport/core, then every number of
+# the regulation tables; about 40 minutes on 2 cores, at low priority. Not part of CI.
+$(VENV)/.installed-mutation: $(VENV)/.installed-test
+	$(PY) -m pip install --quiet -e '.[test,mutation]'
+	touch $@
+
+mutation: $(VENV)/.installed-mutation
+	-nice -n 10 $(VENV)/bin/mutmut run --max-children 2
+	$(PY) scripts/mutation_report.py --survivors
+	-nice -n 10 $(PY) scripts/mutate_regulations.py
 
 bench: $(VENV)/.installed-test
 	$(PY) benchmarks/integrals.py

@@ -1,0 +1,175 @@
+"""Summary of the last ``mutmut run`` (``make mutation``): mutants per core file, killed,
+survived, timed out and not covered by any selected test; the kill rate; the surviving
+mutants sorted into the classes docs/testing.md argues equivalent, and the others.
+
+    .venv/bin/python scripts/mutation_report.py [--survivors] [--diffs]
+
+``--survivors`` lists the survivors that are in no equivalent class, by function, with
+the lines mutmut changed (``.venv/bin/mutmut show NAME`` prints one's whole diff);
+``--diffs`` lists every survivor with its lines, the equivalent ones too.
+
+Reads mutmut's own records (``mutants/**/*.meta``, JSON) and the mutated sources in
+``mutants/``; exit status 0.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import re
+import sys
+import tokenize
+from collections import Counter, defaultdict
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+KILLED = {1, 3, 37}  # a failing test, a pytest error, mutmut's type check
+TIMEOUT = {36, -24, 24, 152, 255}  # a mutant that makes the tests hang is caught too
+SURVIVED = {0}
+NO_TESTS = {5, 33}
+
+# The classes of docs/testing.md, "Equivalent mutants": each a test on the removed (-) and
+# added (+) lines of one mutant.
+EQUIVALENT = {
+    "errstate": "np.errstate arguments: only which floating-point warnings numpy prints",
+    "dtype": "np.asarray without dtype=float: every caller passes floats already",
+    "scalar path": "the scalar fast path switched off: the array path gives the same value",
+}
+
+
+def kind(code: int | None) -> str:
+    if code in KILLED:
+        return "killed"
+    if code in TIMEOUT:
+        return "timeout"
+    if code in SURVIVED:
+        return "survived"
+    if code in NO_TESTS:
+        return "no tests"
+    return "not run" if code is None else f"other ({code})"
+
+
+def changed_lines(mutant: str) -> tuple[list[str], list[str]]:
+    """The removed and the added lines of one mutant (mutmut's own diff of its function)."""
+    from mutmut.mutation.diff_apply import get_diff_for_mutant  # the `mutation` extra
+
+    module = mutant.rpartition("__mutmut_")[0].rpartition(".")[0]
+    path = Path(*module.split(".")).with_suffix(".py")
+    diff = get_diff_for_mutant(mutant, path=path).splitlines()[2:]  # without ---/+++
+    return ([line[1:] for line in diff if line.startswith("-")],
+            [line[1:] for line in diff if line.startswith("+")])  # fmt: skip
+
+
+def _code_tokens(lines: list[str]) -> list[str] | None:
+    """The tokens of ``lines`` other than strings and comments (None: not tokenizable)."""
+    try:
+        tokens = tokenize.generate_tokens(io.StringIO("\n".join(lines).strip() + "\n").readline)
+        skip = {tokenize.STRING, tokenize.COMMENT, tokenize.NL, tokenize.NEWLINE}
+        fstring = ("FSTRING_START", "FSTRING_MIDDLE", "FSTRING_END")  # Python 3.12
+        skip |= {getattr(tokenize, n) for n in fstring if hasattr(tokenize, n)}
+        return [t.string for t in tokens if t.type not in skip and t.string.strip()]
+    except (tokenize.TokenError, IndentationError, SyntaxError):
+        return None
+
+
+def equivalent_class(removed: list[str], added: list[str]) -> str | None:
+    """The equivalent class of a mutant from its lines, or None."""
+    old, new = " ".join(removed), " ".join(added)
+    if "np.errstate(" in old and "np.errstate(" in new:
+        return "errstate"
+    if "dtype=float" in old:
+
+        def strip(s: str) -> str:
+            return re.sub(r",\s*\)", ")", re.sub(r",?\s*dtype=(float|None)", "", s))
+
+        if strip(old) == strip(new):
+            return "dtype"
+    if re.search(r"\bscalar\b", old) and re.sub(r"\((\w+)\) and False", r"\1", new) == old:
+        return "scalar path"
+    return None
+
+
+# the checks whose first argument is only the name their message gives the value
+NAMING_CHECKS = r"\b(require_non_negative|_require_positive|_check_fraction|_check_positive)\("
+
+
+def message_only(removed: list[str], added: list[str]) -> bool:
+    """Only the text of a message changed: a string with a space, the name a check's
+    message gives its value, or the message None."""
+    old, new = " ".join(removed), " ".join(added)
+    if re.search(r"(Error|Warning)\(None\)", new) and not re.search(r"\(None\)", old):
+        return True
+    if re.search(NAMING_CHECKS + r"(None|\"[^\"]*\"), ", new) and re.sub(
+        NAMING_CHECKS + r"(None|\"[^\"]*\"), ", "", new
+    ) == re.sub(NAMING_CHECKS + r"(None|\"[^\"]*\"), ", "", old):
+        return True
+    strings = re.findall(r"\"[^\"]*\"", old)
+    return (_code_tokens(removed) == _code_tokens(added) is not None
+            and any(" " in s for s in strings))  # fmt: skip
+
+
+def main(argv: list[str]) -> int:
+    metas = sorted((ROOT / "mutants").rglob("*.py.meta"))
+    if not metas:
+        print("no mutmut results: run `make mutation` first")
+        return 0
+    total: Counter[str] = Counter()
+    survivors: list[str] = []
+    header = ("mutants", "killed", "timeout", "survived", "no tests")
+    print(f"{'file':40} " + " ".join(f"{h:>8}" for h in header))
+    for meta in metas:
+        codes = json.loads(meta.read_text())["exit_code_by_key"]
+        if not codes:
+            continue
+        counts = Counter(kind(c) for c in codes.values())
+        total.update(counts)
+        survivors += sorted(n for n, c in codes.items() if kind(c) in ("survived", "no tests"))
+        name = str(meta.relative_to(ROOT / "mutants")).removesuffix(".meta")
+        row = (len(codes), counts["killed"], counts["timeout"], counts["survived"],
+               counts["no tests"])  # fmt: skip
+        print(f"{name:40} " + " ".join(f"{n:8}" for n in row))
+    row = (sum(total.values()), total["killed"], total["timeout"], total["survived"],
+           total["no tests"])  # fmt: skip
+    print(f"{'all':40} " + " ".join(f"{n:8}" for n in row))
+    others = {k: v for k, v in total.items() if k not in {"killed", "timeout", "survived",
+                                                          "no tests"}}  # fmt: skip
+    if others:
+        print(f"also: {others}")
+
+    classes: Counter[str] = Counter()
+    left: dict[str, list[tuple[str, list[str], list[str]]]] = defaultdict(list)
+    for name in survivors:
+        removed, added = changed_lines(name)
+        cls = equivalent_class(removed, added)
+        if cls is None and message_only(removed, added):
+            cls = "message text"
+        classes[cls or "left"] += 1
+        if "--diffs" in argv or (cls is None and "--survivors" in argv):
+            left[name.rpartition("__mutmut_")[0]].append((f"{cls or 'left'}: {name}", removed,
+                                                         added))  # fmt: skip
+    killed = total["killed"] + total["timeout"]
+    mutants = sum(total.values())
+    equivalent = sum(classes[c] for c in EQUIVALENT)
+    print(
+        f"\nkilled {killed} of {mutants} ({killed / mutants:.1%}); survived "
+        f"{mutants - killed} ({total['no tests']} of them reached by no selected test)"
+    )
+    for cls, why in EQUIVALENT.items():
+        print(f"  equivalent, {cls}: {classes[cls]} ({why})")
+    print(f"  message text only (not equivalent, no number changes): {classes['message text']}")
+    print(f"  left: {classes['left']}")
+    print(
+        f"killed {killed} of the {mutants - equivalent} mutants not argued equivalent "
+        f"({killed / (mutants - equivalent):.1%})"
+    )
+    for function, items in sorted(left.items(), key=lambda kv: -len(kv[1])):
+        print(f"\n{function}: {len(items)}")
+        for title, removed, added in items:
+            print(f"  {title}")
+            print("\n".join([f"    - {line.strip()}" for line in removed] +
+                            [f"    + {line.strip()}" for line in added]))  # fmt: skip
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
