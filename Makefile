@@ -31,7 +31,9 @@ lint: $(VENV)/.installed-test
 	$(VENV)/bin/ruff format --check .
 
 # Mutation testing (docs/testing.md): mutmut over gustreport/core, then every number of
-# the regulation tables; about 40 minutes on 2 cores, at low priority. Not part of CI.
+# the regulation tables, at low priority; not part of CI. The last run took well over an
+# hour on a 2-core machine shared with other work (docs/testing.md, "Last run"); mutmut
+# keeps its results, so an interrupted run resumes where it stopped.
 $(VENV)/.installed-mutation: $(VENV)/.installed-test
 	$(PY) -m pip install --quiet -e '.[test,mutation]'
 	touch $@
