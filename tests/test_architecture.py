@@ -21,7 +21,8 @@ LAYERS = ("core", "regulations", "case", "analysis", "output", "charts", "render
 SHARED = {"errors", "version"}
 """Top-level modules every stage above the core may import."""
 
-FORBIDDEN_IN_CORE = {"yaml", "pint", "jinja2", "matplotlib", "weasyprint", "pydantic", "pandas"}
+FORBIDDEN_IN_CORE = {"yaml", "pint", "jinja2", "matplotlib", "weasyprint", "pydantic", "pandas",
+                     "ambiance", "pyarrow", "tqdm", "dask", "distributed"}  # fmt: skip
 
 
 def imported_modules(path: Path) -> set[str]:
@@ -114,6 +115,62 @@ def test_the_layer_check_finds_an_upward_import(tmp_path, stage, line, found):
     module = tmp_path / "probe.py"
     module.write_text(line + "\n", encoding="utf-8")
     assert bool(upward_imports(module, Path(stage, "probe.py"))) is found
+
+
+def module_of(path: Path) -> str:
+    """``gustreport.render.pdf`` for ``gustreport/render/pdf.py`` (a package: its name)."""
+    parts = path.relative_to(PACKAGE.parent).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def import_graph() -> dict[str, set[str]]:
+    """module -> the gustreport modules it imports, at module level or inside functions
+    (``from a import b`` names the module ``a.b`` where b is one, else ``a``)."""
+    modules = {module_of(p): p for p in package_modules()}
+    graph: dict[str, set[str]] = {}
+    for name, path in modules.items():
+        targets = set()
+        for n in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(n, ast.Import):
+                targets |= {a.name for a in n.names if a.name in modules}
+            elif isinstance(n, ast.ImportFrom) and n.module in modules and n.level == 0:
+                subs = {f"{n.module}.{a.name}" for a in n.names} & modules.keys()
+                targets |= subs
+                if len(subs) < len(n.names):
+                    targets.add(n.module)
+        graph[name] = targets - {name, "gustreport"}  # the package's lazy re-exports
+    return graph
+
+
+def cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The import cycles of ``graph`` (each once, as the path that closes it)."""
+    found, state = [], dict.fromkeys(graph, 0)  # 0 new, 1 on the path, 2 done
+
+    def visit(node: str, path: list[str]) -> None:
+        state[node] = 1
+        for nxt in sorted(graph.get(node, ())):
+            if state.get(nxt) == 1:
+                found.append([*path[path.index(nxt) :], nxt])
+            elif state.get(nxt) == 0:
+                visit(nxt, [*path, nxt])
+        state[node] = 2
+
+    for node in sorted(graph):
+        if state[node] == 0:
+            visit(node, [node])
+    return found
+
+
+def test_no_import_cycle():
+    """docs/architecture.md says so: no module needs, even inside a function, a module
+    that needs it back (render/document and render/pdf once did)."""
+    assert cycles(import_graph()) == []
+
+
+def test_the_cycle_check_finds_a_cycle():
+    graph = {"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}
+    assert cycles(graph) == [["a", "b", "c", "a"]]
+    assert cycles({"a": {"b"}, "b": set()}) == []
 
 
 def test_shared_modules_import_no_stage():
