@@ -62,6 +62,44 @@ def test_the_sdist_carries_the_templates(dist: dict[str, Path]) -> None:
         assert path in names, path
 
 
+def test_the_wheel_requires_every_library_the_package_imports(dist: dict[str, Path]) -> None:
+    """The installed-command test borrows the test environment's libraries, so it cannot
+    see a missing dependency: every third-party module gustreport imports must be a
+    Requires-Dist of the wheel (the Dask scheduler's under its extra)."""
+    import ast
+    import importlib.metadata
+    import re
+
+    with zipfile.ZipFile(dist["wheel"]) as wheel:
+        (name,) = [n for n in wheel.namelist() if n.endswith(".dist-info/METADATA")]
+        metadata = wheel.read(name).decode()
+
+    def normal(project: str) -> str:
+        return re.sub(r"[-_.]+", "-", project).lower()
+
+    required, extras = set(), set()
+    for line in metadata.splitlines():
+        if line.startswith("Requires-Dist:"):
+            project = normal(re.split(r"[\s;<>=!~\[(]", line.split(":", 1)[1].strip())[0])
+            (extras if "extra ==" in line else required).add(project)
+    roots = set()
+    for path in (ROOT / "gustreport").rglob("*.py"):
+        for n in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(n, ast.Import):
+                roots |= {a.name.split(".")[0] for a in n.names}
+            elif isinstance(n, ast.ImportFrom) and n.module and n.level == 0:
+                roots.add(n.module.split(".")[0])
+    roots -= set(sys.stdlib_module_names) | {"gustreport"}
+    providers = importlib.metadata.packages_distributions()
+    undeclared = {
+        root: providers.get(root)
+        for root in sorted(roots)
+        if not {normal(d) for d in providers.get(root, [])} & (required | extras)
+    }
+    assert undeclared == {}
+    assert "distributed" in extras and "distributed" not in required  # optional: --scheduler
+
+
 def test_pyproject_names_every_package() -> None:
     import tomllib
 
@@ -107,9 +145,10 @@ def _run(bin_dir: Path, cwd: Path, *args: str) -> subprocess.CompletedProcess[st
 def test_installed_command_writes_reports_from_another_folder(
     installed: Path, tmp_path: Path
 ) -> None:
+    clean = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
     where = subprocess.run(
         [str(installed / "python"), "-c", "import gustreport; print(gustreport.__file__)"],
-        cwd=tmp_path, check=True, capture_output=True, text=True,
+        cwd=tmp_path, env=clean, check=True, capture_output=True, text=True,
     ).stdout  # fmt: skip
     assert str(installed.parent) in where and str(ROOT) not in where, where
     case = tmp_path / "case.yaml"
