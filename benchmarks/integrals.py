@@ -16,7 +16,6 @@ Run: ``.venv/bin/python benchmarks/integrals.py`` (under a minute).
 
 from __future__ import annotations
 
-import csv
 import itertools
 import math
 import platform
@@ -35,7 +34,8 @@ from gustreport.core.integrals import response_integrals
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))  # the stored references live with the tests
 
-from tests.reference_data import load_integral_references as load_references  # noqa: E402
+from tests.core.reference_data import load_dryden_references  # noqa: E402
+from tests.core.reference_data import load_integral_references as load_references  # noqa: E402
 
 
 def quad_response_integrals(ak0, sk0, zeta, beta_max=math.inf):
@@ -86,20 +86,6 @@ def machine() -> str:
     except OSError:
         pass
     return f"{cpu or 'unknown cpu'}; {platform.machine()}; Python {platform.python_version()}"
-
-
-def load_dryden():
-    """The Dryden references: points (n, 4) and values (n, 4)."""
-    with (ROOT / "tests" / "data" / "dryden_references.csv").open() as fh:
-        rows = list(csv.DictReader(fh))
-    pts = np.array(
-        [
-            [float(r[k]) for k in ("ak0", "sk0", "zeta")]
-            + [float(r["beta_max"]) if r["beta_max"] else math.inf]
-            for r in rows
-        ]
-    )
-    return pts, np.array([[float(r[k]) for k in ("R0", "R2", "R4", "R6")] for r in rows])
 
 
 def rate(fn, pts, reps):
@@ -157,7 +143,7 @@ def main() -> int:
         print("  gustreport " + "  ".join(f"{e:.2e}" for e in np.abs(res_g / ref - 1).max(0)))
         print("  quad       " + "  ".join(f"{e:.2e}" for e in np.abs(res_q / ref - 1).max(0)))
 
-    pts, ref = load_dryden()
+    pts, ref = load_dryden_references()
     spec = integrals._SPECTRA["dryden"]
     d_rate, res_d = rate(
         lambda a, s, z, b: response_integrals(a, s, z, b, spectrum="dryden"), pts, 100

@@ -108,3 +108,18 @@ def test_sample_session_is_what_the_commands_print(name, lines, tmp_path):
         got = [RUN_TIME.sub("(… s)", line) for line in output.splitlines()]
         want = [RUN_TIME.sub("(… s)", line) for line in expected]
         assert got == want, f"{name}: $ {command}"
+
+
+@pytest.mark.parametrize("script", sorted(p.name for p in (ROOT / "benchmarks").glob("*.py")))
+def test_every_benchmark_script_the_readme_cites_loads(script):
+    """The README's performance figures come from benchmarks/: each script must at least
+    load (its imports resolve; benchmarks/integrals.py once imported the stored
+    references from where the tests no longer keep them). Running them is not a test."""
+    assert f"benchmarks/{script}" in (ROOT / "README.md").read_text(encoding="utf-8")
+    code = (
+        "import runpy, sys; sys.argv = [sys.argv[0]]; "
+        f"runpy.run_path({str(ROOT / 'benchmarks' / script)!r}, run_name='loaded')"
+    )
+    done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
+                          text=True, timeout=120)  # fmt: skip
+    assert done.returncode == 0, done.stderr

@@ -9,12 +9,15 @@ from pathlib import Path
 
 import numpy as np
 
-INTEGRAL_REFERENCES = Path(__file__).parent.parent / "data" / "integral_references.csv"
+DATA = Path(__file__).parent.parent / "data"
+INTEGRAL_REFERENCES = DATA / "integral_references.csv"
+DRYDEN_REFERENCES = DATA / "dryden_references.csv"
 
 
-def load_integral_references() -> tuple[np.ndarray, np.ndarray]:
-    """Points (n, 4): ak0, sk0, zeta, beta_max (inf = untruncated); references (n, 4)."""
-    with INTEGRAL_REFERENCES.open() as fh:
+def load_references(path: Path) -> tuple[np.ndarray, np.ndarray]:
+    """Points (n, 4): ak0, sk0, zeta, beta_max (inf = untruncated); references (n, 4)
+    R0, R2, R4, R6 of one stored reference file."""
+    with path.open() as fh:
         rows = list(csv.DictReader(fh))
     pts = np.array(
         [
@@ -29,3 +32,13 @@ def load_integral_references() -> tuple[np.ndarray, np.ndarray]:
     )
     ref = np.array([[float(r[k]) for k in ("R0", "R2", "R4", "R6")] for r in rows])
     return pts, ref
+
+
+def load_integral_references() -> tuple[np.ndarray, np.ndarray]:
+    """The von Kármán references (:func:`load_references`)."""
+    return load_references(INTEGRAL_REFERENCES)
+
+
+def load_dryden_references() -> tuple[np.ndarray, np.ndarray]:
+    """The Dryden references (:func:`load_references`)."""
+    return load_references(DRYDEN_REFERENCES)

@@ -14,9 +14,7 @@ on.
 
 from __future__ import annotations
 
-import csv
 import math
-from pathlib import Path
 
 import mpmath
 import numpy as np
@@ -28,27 +26,9 @@ from gustreport.core.dryden import COND_MAX, closed_form_integrals, e1_scaled
 from gustreport.core.integrals import cumulative_response_integrals, response_integrals
 from gustreport.core.spectra import dryden_psd, von_karman_psd
 
+from .reference_data import load_dryden_references
+
 RTOL = 1e-11
-DATA = Path(__file__).resolve().parents[1] / "data" / "dryden_references.csv"
-
-
-def load_dryden_references() -> tuple[np.ndarray, np.ndarray]:
-    """Points (n, 4): ak0, sk0, zeta, beta_max (inf = untruncated); references (n, 4)."""
-    with DATA.open() as fh:
-        rows = list(csv.DictReader(fh))
-    pts = np.array(
-        [
-            [
-                float(r["ak0"]),
-                float(r["sk0"]),
-                float(r["zeta"]),
-                float(r["beta_max"]) if r["beta_max"] else math.inf,
-            ]
-            for r in rows
-        ]
-    )
-    ref = np.array([[float(r[k]) for k in ("R0", "R2", "R4", "R6")] for r in rows])
-    return pts, ref
 
 
 def dryden_quadrature(pts):
