@@ -14,6 +14,7 @@ from gustreport.analysis.compare import DESIGN_KEYS, diff_cases
 from gustreport.commands import diff
 from gustreport.commands.diff import format_diff
 from gustreport.commands.pipeline import run_file
+from gustreport.version import __version__
 from tests.conftest import SAMPLE
 
 KT_EXACT = "474.29805615550754 kt"  # 244 m/s * 3600 / 1852
@@ -117,7 +118,9 @@ def test_results_files_of_two_runs(diff_cli, tmp_path):
 
     # A software version change is a note, not a change.
     bumped = tmp_path / "bumped.yaml"
-    bumped.write_text(first.read_text().replace("version: 0.1.0", "version: 9.9.9"))
+    text = first.read_text()
+    assert f"version: {__version__}\n" in text
+    bumped.write_text(text.replace(f"version: {__version__}\n", "version: 9.9.9\n"))
     status, out, _ = diff_cli(first, bumped)
     assert status == 0 and "no changes" in out and "software.version" in out
 
