@@ -15,6 +15,8 @@ from gustreport import analyze, load_case
 from gustreport.analysis import envelope
 from gustreport.analysis.envelope import COLUMNS, CRITICAL, evaluate_envelope
 from gustreport.errors import CaseError
+from tests.analysis.independent import isa_density as isa_troposphere_density
+from tests.analysis.independent import quantity
 from tests.conftest import CASES, write_case
 
 SMALL_ENVELOPE = {
@@ -30,22 +32,6 @@ SMALL_ENVELOPE = {
         {"name": "aft", "Cm_alpha": -0.55},
     ],
 }
-
-KNOT = 1852.0 / 3600.0
-FOOT = 0.3048
-
-
-def isa_troposphere_density(h_m: float) -> float:
-    """ISA density below 11 km from the ICAO formulas, written here (not ambiance)."""
-    T0, p0, lapse, R, g0 = 288.15, 101325.0, 0.0065, 287.05287, 9.80665
-    T = T0 - lapse * h_m
-    return p0 * (T / T0) ** (g0 / (R * lapse)) / (R * T)
-
-
-def quantity(text: str) -> float:
-    """'150 kt', '10000 ft', '1900 kg', '100 m/s' in SI, parsed here."""
-    value, unit = text.split()
-    return float(value) * {"kt": KNOT, "ft": FOOT, "kg": 1.0, "m/s": 1.0}[unit]
 
 
 def condition_inputs(block: dict, index: int) -> dict:

@@ -19,22 +19,11 @@ import yaml
 
 from gustreport import analyze, load_case
 from gustreport.analysis.envelope import evaluate_envelope
+from tests.analysis.independent import FT, isa_density
+from tests.analysis.independent import quantity as si
 from tests.conftest import CASES, write_case
 
 LIGHT_TWIN = CASES / "light-twin-dive.yaml"
-FT, KT = 0.3048, 1852.0 / 3600.0
-
-
-def isa_density(h_m: float) -> float:
-    """ICAO troposphere (below 11 km), written here."""
-    T0, p0, lapse, R, g0 = 288.15, 101325.0, 0.0065, 287.05287, 9.80665
-    T = T0 - lapse * h_m
-    return p0 * (T / T0) ** (g0 / (R * lapse)) / (R * T)
-
-
-def si(text: str) -> float:
-    value, unit = text.split()
-    return float(value) * {"ft": FT, "kt": KT, "kg": 1.0, "m/s": 1.0}[unit]
 
 
 @pytest.fixture(scope="module")

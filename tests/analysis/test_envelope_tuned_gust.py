@@ -24,6 +24,7 @@ from gustreport.analysis.envelope import (
 )
 from gustreport.errors import CaseError
 from gustreport.output.serialize import csv_table
+from tests.analysis.independent import isa_density
 from tests.analysis.test_envelope import single_run_doc as envelope_single_run_doc
 from tests.conftest import CASES, write_case
 
@@ -46,18 +47,6 @@ ENVELOPE = {
 # altitude x speed x mass x loading = 3 x 3 x 2 x 2: conditions of every speed point, both
 # masses and loadings, below and above Z_mo
 COMPARED = (0, 7, 14, 17, 22, 35)
-
-
-def isa_density(h_m: float) -> float:
-    """ISA density to 20 km from the ICAO formulas, written here (not ambiance): the
-    troposphere's lapse rate, then the isothermal layer above 11 km."""
-    T0, p0, lapse, R, g0 = 288.15, 101325.0, 0.0065, 287.05287, 9.80665
-    T11 = T0 - lapse * 11000.0
-    if h_m <= 11000.0:
-        T = T0 - lapse * h_m
-        return p0 * (T / T0) ** (g0 / (R * lapse)) / (R * T)
-    p11 = p0 * (T11 / T0) ** (g0 / (R * lapse))
-    return p11 * math.exp(-g0 * (h_m - 11000.0) / (R * T11)) / (R * T11)
 
 
 def single_run_doc(doc: dict, index: int) -> dict:

@@ -20,22 +20,11 @@ import yaml
 from scipy import optimize
 
 from gustreport import analyze, load_case
+from tests.analysis.independent import LB, isa_density
+from tests.analysis.independent import quantity as si
 from tests.conftest import CASES, write_case
 
 UTILITY = CASES / "utility-single-us.yaml"
-FT, KT, LB, G0 = 0.3048, 1852.0 / 3600.0, 0.45359237, 9.80665
-
-
-def isa_density(h_m: float) -> float:
-    """ICAO troposphere, written here (not the package's ambiance)."""
-    T0, p0, lapse, R = 288.15, 101325.0, 0.0065, 287.05287
-    T = T0 - lapse * h_m
-    return p0 * (T / T0) ** (G0 / (R * lapse)) / (R * T)
-
-
-def si(text: str) -> float:
-    value, unit = text.split()
-    return float(value) * {"ft": FT, "kt": KT, "ft/s": FT, "m/s": 1.0, "m": 1.0}[unit]
 
 
 def single_case_doc(doc: dict, i: int) -> dict:
