@@ -110,6 +110,7 @@ def _case_key() -> re.Pattern[str]:
     tops = "|".join(sorted(map(re.escape, known_keys(())), key=len, reverse=True))
     return re.compile(rf"\b(?:{tops})(?:\.[A-Za-z0-9_]+)+|`[^`]+`")
 
+
 _MESSAGE_WORDS = (
     (re.compile(r"sqrt\(([^()]*)\)"), r"(\1)^½"),
     (re.compile(r"\bak0\b"), "a k0"),
