@@ -212,3 +212,11 @@ def test_public_entry_points():
     assert callable(gustreport.load_case) and callable(gustreport.analyze)
     assert gustreport.response_integrals(0.03, 20.0, 0.3, 10.0).shape == (4,)
     assert issubclass(gustreport.CaseError, ValueError)
+
+
+def test_the_tree_passes_ruff():
+    """`make lint` as part of the suite: CI runs `make test` only."""
+    for args in (["check", "."], ["format", "--check", "."]):
+        done = subprocess.run([sys.executable, "-m", "ruff", *args], cwd=PACKAGE.parent,
+                              capture_output=True, text=True, check=False)  # fmt: skip
+        assert done.returncode == 0, done.stdout + done.stderr
