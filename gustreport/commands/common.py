@@ -60,10 +60,14 @@ def command(
     return decorate
 
 
-def out_option(parser: argparse.ArgumentParser) -> None:
+def out_option(parser: argparse.ArgumentParser, default: Path = Path("out")) -> None:
     """``--out DIR``, the output folder of every command that writes."""
     parser.add_argument(
-        "--out", type=Path, default=Path("out"), metavar="DIR", help="output folder (default: out)"
+        "--out",
+        type=Path,
+        default=default,
+        metavar="DIR",
+        help=f"output folder (default: {default})",
     )
 
 

@@ -27,6 +27,7 @@ from gustreport.commands.common import (
     EXIT_SAME,
     Subparsers,
     command,
+    out_option,
     print_messages,
     shown_path,
 )
@@ -66,13 +67,7 @@ def add_parser(subparsers: Subparsers) -> argparse.ArgumentParser:
         metavar="REV",
         help="review CASE against its git revision REV (a commit, tag or branch, HEAD~1)",
     )
-    parser.add_argument(
-        "--out",
-        type=Path,
-        default=REVIEWS_OUT,
-        metavar="DIR",
-        help=f"output folder (default: {REVIEWS_OUT}, beside the runs' out/<id>/ folders)",
-    )
+    out_option(parser, default=REVIEWS_OUT)  # beside the runs' out/<id>/ folders
     parser.set_defaults(func=cmd_review)
     return parser
 
