@@ -62,7 +62,7 @@ def flight_envelope_values(
             f"minimum (23.335(c), 25.335(c))"
         )
     basis = regulations.load_discrete_basis(case.regulation.discrete)
-    lines = _gust_lines(case, disc, rules, basis, {"VB": fe.VB, "VC": fe.VC, "VD": fe.VD}, ws)
+    lines = _gust_lines(case, disc, rules, basis, _gust_speed_points(fe), ws)
     upper_lower = [(ln.V_eas_mps, ln.delta_n) for ln in lines if ln.speed_point != "VF"]
     V = _speed_grid(fe.VD, [VS, VA, fe.VB, fe.VC, fe.VD])
     m_up, m_lo = vn.manoeuvre_envelope(
@@ -113,6 +113,11 @@ def flight_envelope_values(
     return result, warnings, notices
 
 
+def _gust_speed_points(fe: FlightEnvelope) -> dict[str, float | None]:
+    """The design speeds [m/s EAS] of the discrete gusts' speed points (V_B may be absent)."""
+    return {"VB": fe.VB, "VC": fe.VC, "VD": fe.VD}
+
+
 def _limit_weight(case: Case, category_given: bool, notices: list[str]) -> tuple[float, str]:
     """The design maximum take-off weight W of 23.337 / 25.337 and 23.335(a) [N], and
     where it comes from (the case's weight when aircraft.design_weights is not given)."""
@@ -133,7 +138,7 @@ def _condition_off_design_speed(
 ) -> list[str]:
     """A notice when the case flies its speed point at another speed than the envelope's
     design speed of that name (more than 1 % apart, EAS)."""
-    design_speed = {"VB": fe.VB, "VC": fe.VC, "VD": fe.VD}.get(speed_point)
+    design_speed = _gust_speed_points(fe).get(speed_point)
     if design_speed is None or abs(V_case_mps / design_speed - 1) <= 0.01:
         return []
     return [
