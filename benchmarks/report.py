@@ -3,14 +3,19 @@ with HTML and PDF, and with `--no-pdf`, each as a fresh process (imports include
 user sees it). Prints the median times and the ratios new/release.
 
 The release (default: commit 366c550, the one before the report rework) is exported
-with `git archive` into a temporary folder and installed there with pip (no
-dependencies: it runs on the same interpreter and libraries as this checkout, so only
-gustreport's own code differs). Each version runs its own copy of the case file (the
-release does not know the newer case keys). Runs alternate release/new, so that a
-change in the machine's load affects both alike; one warm-up run of each is discarded
-(it fills pint's cache folder and the page cache). Besides the median, the fastest run
-of each is shown: another load on the machine only ever adds time, so on a shared
-machine the minimum is the steadier figure.
+with `git archive` into a temporary folder, and this checkout's files (as they are in
+the working tree) are copied beside it; each is installed there with pip (no
+dependencies: both run on the same interpreter and libraries, so only gustreport's own
+code differs). Both are installed alike, so both import from the bytecode pip compiled:
+run from the checkout's sources, the new code would be compiled afresh on every run
+wherever PYTHONDONTWRITEBYTECODE is set, and the release would not. Each version runs
+its own copy of the case file (the release does not know the newer case keys). Runs
+alternate release/new, so that a change in the machine's load affects both alike; one
+warm-up run of each is discarded (it fills pint's cache folder, the compiled templates
+and the page cache). Besides the median, the fastest run of each is shown: another load
+on the machine only ever adds time, so on a shared machine the minimum is the steadier
+figure. The CPU time counts the child that draws the charts beside the PDF's layout
+(render/beside.py): the two cores shorten the wall-clock time, not the CPU time.
 
     .venv/bin/python benchmarks/report.py [--runs 5] [--release 366c550] [--case CASE]
 """
@@ -21,6 +26,7 @@ import argparse
 import os
 import platform
 import resource
+import shutil
 import statistics
 import subprocess
 import sys
@@ -32,24 +38,38 @@ ROOT = Path(__file__).resolve().parent.parent
 RELEASE = "366c550"
 
 
-def install_release(rev: str, folder: Path) -> Path:
-    """Export ``rev`` and install it (without dependencies) into ``folder/site``."""
-    source = folder / "source"
-    source.mkdir()
+def export_release(rev: str, source: Path) -> None:
+    """Write the files of commit ``rev`` into ``source``."""
     archive = subprocess.run(
         ["git", "-C", str(ROOT), "archive", "--format=tar", rev],
         check=True,
         capture_output=True,
     ).stdout
     subprocess.run(["tar", "-x", "-C", str(source)], input=archive, check=True)
-    site = folder / "site"
+
+
+def export_checkout(source: Path) -> None:
+    """Copy this checkout's files (tracked, and new ones git does not ignore), as they are
+    in the working tree, to ``source``."""
+    listed = subprocess.run(
+        ["git", "-C", str(ROOT), "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
+        check=True,
+        capture_output=True,
+    ).stdout.decode()
+    for name in filter(None, listed.split("\0")):
+        if (ROOT / name).is_file():
+            (source / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(ROOT / name, source / name)
+
+
+def install(source: Path, site: Path) -> None:
+    """Install the package in ``source`` (without dependencies) into ``site``."""
     subprocess.run(
         [sys.executable, "-m", "pip", "install", "--quiet", "--no-deps",
          "--target", str(site), str(source)],
         check=True,
         capture_output=True,
     )  # fmt: skip
-    return source
 
 
 def timed(cmd: list[str], env: dict[str, str], cwd: Path) -> tuple[float, float]:
@@ -72,15 +92,21 @@ def main() -> None:
 
     with tempfile.TemporaryDirectory(prefix="gustreport-bench-") as tmp:
         folder = Path(tmp)
-        release_source = install_release(args.release, folder)
+        sources = {name: folder / f"source-{name}" for name in ("release", "new")}
+        for source in sources.values():
+            source.mkdir()
+        export_release(args.release, sources["release"])
+        export_checkout(sources["new"])
+        for name, source in sources.items():
+            install(source, folder / f"site-{name}")
         base_env = {**os.environ, "SOURCE_DATE_EPOCH": "1765000000"}
         base_env.pop("PYTHONPATH", None)
         # Each runs from a folder that holds no other gustreport (python -m puts the
-        # working folder first on sys.path): the release from its install, the new code
-        # from this checkout.
+        # working folder first on sys.path), from its own install, on its own copy of
+        # the case.
         versions = {
-            "release": ({**base_env, "PYTHONPATH": str(folder / "site")}, release_source),
-            "new": ({**base_env, "PYTHONPATH": str(ROOT)}, ROOT),
+            name: ({**base_env, "PYTHONPATH": str(folder / f"site-{name}")}, source)
+            for name, source in sources.items()
         }
         cwd = folder / "run"
         cwd.mkdir()

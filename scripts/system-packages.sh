@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The Debian packages the test suite needs besides Python, installed when missing:
-# poppler-utils (pdftotext, pdfinfo, pdffonts, pdftoppm: the report tests read the PDF)
-# and chromium (the HTML report opened in a real browser, driven by Playwright with
-# executable_path=/usr/bin/chromium). Run by `make test` and so by `.ci/run`.
+# poppler-utils (pdftotext, pdfinfo, pdffonts, pdftoppm: the report tests read the PDF),
+# chromium (the HTML report opened in a real browser, driven by Playwright with
+# executable_path=/usr/bin/chromium) and libharfbuzz-subset0 (WeasyPrint subsets the
+# PDF's fonts with it; without it WeasyPrint falls back to fontTools, ten times slower,
+# and warns that a later version will require it). Run by `make test` and so by `.ci/run`.
 #
 # Installs with apt-get as root, or with sudo when it needs no password. Otherwise it
 # says what is missing and how to install it, and carries on: the tests that need a
@@ -13,6 +15,8 @@ missing=()
 command -v pdftotext >/dev/null 2>&1 || missing+=(poppler-utils)
 command -v chromium >/dev/null 2>&1 || command -v chromium-browser >/dev/null 2>&1 \
     || missing+=(chromium)
+ldconfig=$(command -v ldconfig || echo /sbin/ldconfig)
+[[ $("$ldconfig" -p 2>/dev/null) == *libharfbuzz-subset.so.0* ]] || missing+=(libharfbuzz-subset0)
 ((${#missing[@]})) || exit 0
 
 if [[ $(id -u) -eq 0 ]]; then

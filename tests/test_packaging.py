@@ -165,7 +165,8 @@ def test_installed_command_writes_reports_from_another_folder(
 
 
 # --------------------------------------------------------------------------------------
-# The system packages `make test` needs: Debian's poppler-utils and chromium. The README
+# The system packages `make test` needs: Debian's poppler-utils, chromium and
+# libharfbuzz-subset0 (found through a stand-in ldconfig here). The README
 # says so, and scripts/system-packages.sh (run by `make test`) installs them or says how.
 # --------------------------------------------------------------------------------------
 
@@ -174,10 +175,12 @@ SCRIPT = ROOT / "scripts" / "system-packages.sh"
 
 def _run_without_tools(tmp_path: Path, **env: str) -> subprocess.CompletedProcess[str]:
     """The script on a PATH without pdftotext, chromium, sudo or apt-get, as a non-root
-    user (a stand-in ``id`` prints 1000)."""
+    user (a stand-in ``id`` prints 1000), where ldconfig knows no HarfBuzz-Subset."""
     fake = tmp_path / "bin"
     fake.mkdir()
     (fake / "id").write_text("#!/bin/bash\necho 1000\n")
+    (fake / "ldconfig").write_text("#!/bin/bash\necho 'libc.so.6 => /lib/libc.so.6'\n")
+    (fake / "ldconfig").chmod(0o755)
     (fake / "id").chmod(0o755)
     bash = "/bin/bash"
     return subprocess.run([bash, str(SCRIPT)], capture_output=True, text=True, check=False,
@@ -188,7 +191,8 @@ def test_readme_names_the_system_packages_next_to_make_test():
     text = (ROOT / "README.md").read_text()
     head = text[: text.index("## What it computes")]
     assert "make test" in head and "`poppler-utils`" in head and "`chromium`" in head
-    assert "apt-get install poppler-utils chromium" in head
+    assert "`libharfbuzz-subset0`" in head
+    assert "apt-get install poppler-utils chromium libharfbuzz-subset0" in head
 
 
 def test_make_test_runs_the_script():
@@ -201,8 +205,9 @@ def test_make_test_runs_the_script():
 def test_missing_packages_are_named_with_the_command_to_install_them(tmp_path):
     done = _run_without_tools(tmp_path)
     assert done.returncode == 0  # a developer can still run the rest of the suite
-    assert "missing Debian packages for the tests: poppler-utils chromium" in done.stderr
-    assert "sudo apt-get install poppler-utils chromium" in done.stderr
+    missing = "poppler-utils chromium libharfbuzz-subset0"
+    assert f"missing Debian packages for the tests: {missing}" in done.stderr
+    assert f"sudo apt-get install {missing}" in done.stderr
 
 
 def test_missing_packages_fail_under_ci(tmp_path):
@@ -217,6 +222,9 @@ def test_nothing_to_do_when_the_tools_are_there(tmp_path):
     for tool in ("pdftotext", "chromium"):
         (fake / tool).write_text("#!/bin/bash\n")
         (fake / tool).chmod(0o755)
+    library = "libharfbuzz-subset.so.0 (libc6,x86-64) => /lib/libharfbuzz-subset.so.0"
+    (fake / "ldconfig").write_text(f"#!/bin/bash\necho '{library}'\n")
+    (fake / "ldconfig").chmod(0o755)
     done = subprocess.run(["/bin/bash", str(SCRIPT)], capture_output=True, text=True,
                           check=False, env={"PATH": str(fake)})  # fmt: skip
     assert (done.returncode, done.stdout, done.stderr) == (0, "", "")

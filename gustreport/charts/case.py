@@ -1,7 +1,8 @@
 """The charts of one case's report, drawn from the curves :mod:`gustreport.analysis.curves`
 computes (arrays in, figures out; nothing here evaluates physics).
 
-:func:`report_figures` gives the report's figures, in order, as ``{name: svg text}``.
+:func:`report_figures` gives the report's figures, in order, as ``{name: svg text}``;
+:func:`draw_figure` draws one of those :func:`gustreport.charts.plan.report_drawings` names.
 
 Conventions (checked by ``tests/charts``): legends stand outside the plotting areas (to
 the right of an axes or under the figure), so they never cover a curve or a marked point;
@@ -43,7 +44,9 @@ from gustreport.charts.style import (
     styled,
 )
 from gustreport.charts.svg import figure_svg
+from gustreport.charts.tuned_gust import gradient_figure, history_figure
 from gustreport.charts.units import SI, Presentation
+from gustreport.charts.vn import vn_figure
 
 SPECTRUM_TITLES = {"von-karman": "von Kármán (Eq. 4)", "dryden": "Dryden"}
 
@@ -334,14 +337,26 @@ REPORT_FIGURES: tuple[tuple[str, Callable[..., Figure]], ...] = (
     ("cumulative", cumulative_figure),
     ("n0_beta_max", n0_beta_max_figure),
 )
-"""The report's figures, in the order they appear; each ``make(results, units)``."""
+"""The report's figures, in the order they appear (the names of
+:data:`gustreport.charts.plan.CASE_FIGURES`); each ``make(results, units)``."""
+
+_OF_RESULTS: dict[str, tuple[Callable[..., Figure], Callable[[Results], object]]] = {
+    **{name: (make, lambda r: r) for name, make in REPORT_FIGURES},
+    "tuned_gradient": (gradient_figure, lambda r: r.tuned_gust),
+    "tuned_history": (history_figure, lambda r: r.tuned_gust),
+    "vn_diagram": (vn_figure, lambda r: r.flight_envelope),
+}
+"""Each figure of :func:`gustreport.charts.plan.report_drawings`: its function, and the
+part of the results it draws."""
+
+
+def draw_figure(name: str, results: Results, units: Presentation = SI) -> str:
+    """The SVG text (inline in the report) of figure ``name`` of the case's report."""
+    make, part = _OF_RESULTS[name]
+    return figure_svg(make(part(results), units), f"fig-{name.replace('_', '-')}", standalone=False)
 
 
 def report_figures(results: Results, units: Presentation = SI) -> dict[str, str]:
     """``{name: svg text}`` of every figure of the report, in order, in ``units``."""
-    out = {}
     with chart_style():  # one style context for all figures
-        for name, make in REPORT_FIGURES:
-            fig = make(results, units)
-            out[name] = figure_svg(fig, f"fig-{name.replace('_', '-')}", standalone=False)
-    return out
+        return {name: draw_figure(name, results, units) for name, _ in REPORT_FIGURES}

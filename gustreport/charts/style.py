@@ -20,6 +20,8 @@ from matplotlib.figure import Figure
 from matplotlib.legend import Legend
 from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter, NullLocator
 
+from gustreport.charts.marks import SUB_CLOSE, SUB_OPEN
+
 OKABE_ITO = (
     "#0072B2",  # blue
     "#D55E00",  # vermillion
@@ -34,16 +36,10 @@ OKABE_ITO = (
 
 LINESTYLES = ("-", "--", "-.", ":", (0, (5, 1, 1, 1)), (0, (1, 1)), (0, (8, 2)))
 
-SUB_OPEN, SUB_CLOSE = "\u2061", "\u2064"
-"""Invisible, zero-width marks around a subscript in a chart's text; the SVG writer
-(:mod:`gustreport.charts.svg`) sets the text between them as a lowered, smaller
-``<tspan>``. matplotlib's mathtext would do it too, but its parser costs a tenth of a
-second to build and it writes one element per glyph, which the PDF renderer then lays
-out one by one."""
-
 
 def sub(text: str) -> str:
-    """``text`` as a subscript of a chart label: ``"Y" + sub("VT")`` is Y with VT below."""
+    """``text`` as a subscript of a chart label: ``"Y" + sub("VT")`` is Y with VT below
+    (between :data:`~gustreport.charts.marks.SUB_OPEN` and ``SUB_CLOSE``)."""
     return f"{SUB_OPEN}{text}{SUB_CLOSE}"
 
 

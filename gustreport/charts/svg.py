@@ -7,12 +7,12 @@ from __future__ import annotations
 import io
 import re
 import xml.etree.ElementTree as ET
+from typing import TYPE_CHECKING
 
-from matplotlib.figure import Figure
+from gustreport.charts.marks import SUB_CLOSE, SUB_OPEN, SVG_NAMESPACE
 
-from gustreport.charts.style import SUB_CLOSE, SUB_OPEN, chart_style, finish
-
-SVG_NAMESPACE = "http://www.w3.org/2000/svg"
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 _ID = re.compile(r'\bid="([^"]+)"')
 _PROLOG = re.compile(r"^.*?(?=<svg\b)", re.S)
@@ -92,7 +92,7 @@ _SUBSCRIPT = re.compile(f"{SUB_OPEN}([^{SUB_CLOSE}]*){SUB_CLOSE}")
 
 
 def _subscripts(svg: str) -> str:
-    """Text between :data:`~gustreport.charts.style.SUB_OPEN` and ``SUB_CLOSE`` as a
+    """Text between :data:`~gustreport.charts.marks.SUB_OPEN` and ``SUB_CLOSE`` as a
     subscript: a ``<tspan>`` at 70 % of the size, lowered by a quarter of the size (the
     rest of the text raised back)."""
 
@@ -124,6 +124,8 @@ def figure_svg(fig: Figure, prefix: str, *, standalone: bool = True) -> str:
     SVG namespace; ``standalone=False`` (inline in HTML, where the parser puts ``<svg>``
     in that namespace itself) leaves it out, so the page holds no URL-like text at all.
     """
+    from gustreport.charts.style import chart_style, finish  # matplotlib, as fig is drawn
+
     buf = io.StringIO()
     with chart_style():
         finish(fig).savefig(

@@ -11,7 +11,6 @@ from matplotlib.figure import Figure
 
 from gustreport.analysis.results import TunedGustResults
 from gustreport.charts.style import LINESTYLES, OKABE_ITO, figure, styled
-from gustreport.charts.svg import figure_svg
 from gustreport.charts.units import SI, Presentation
 
 
@@ -85,15 +84,3 @@ def history_figure(t: TunedGustResults, units: Presentation = SI) -> Figure:
         ax.set_ylabel(f"[{unit}]")
         ax.legend(loc="upper right", fontsize=6.0)
     return fig
-
-
-TUNED_GUST_FIGURES = (("tuned_gradient", gradient_figure), ("tuned_history", history_figure))
-"""The tuned-gust figures of the report, in order."""
-
-
-def tuned_gust_figures(t: TunedGustResults, units: Presentation = SI) -> dict[str, str]:
-    """``{name: svg text}`` of the tuned-gust figures (SVG inline in the report)."""
-    return {
-        name: figure_svg(make(t, units), f"fig-{name.replace('_', '-')}", standalone=False)
-        for name, make in TUNED_GUST_FIGURES
-    }

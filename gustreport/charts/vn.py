@@ -12,7 +12,6 @@ from matplotlib.figure import Figure
 
 from gustreport.analysis.results import FlightEnvelopeResults
 from gustreport.charts.style import OKABE_ITO, U_SIGMA, figure, styled
-from gustreport.charts.svg import figure_svg
 from gustreport.charts.units import SI, Presentation
 
 
@@ -86,8 +85,3 @@ def vn_figure(fe: FlightEnvelopeResults, units: Presentation = SI) -> Figure:
     )
     ax.legend(loc="lower left", fontsize=6.0, ncols=3)
     return fig
-
-
-def vn_figures(fe: FlightEnvelopeResults, units: Presentation = SI) -> dict[str, str]:
-    """``{"vn_diagram": svg text}`` for the report."""
-    return {"vn_diagram": figure_svg(vn_figure(fe, units), "fig-vn-diagram", standalone=False)}

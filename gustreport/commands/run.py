@@ -61,10 +61,16 @@ def cmd_run(args: argparse.Namespace) -> int:
         return _run(args)
     # One case: the collector stays paused to the end, imports included. When the
     # process ends with it, the case's objects are frozen before the collector resumes:
-    # collecting them would only free memory the operating system takes back.
+    # collecting them would only free memory the operating system takes back; and its
+    # report's charts are drawn on a second core (a batch already uses one per case).
+    ends_process = getattr(args, "ends_process", False)
+    if ends_process:
+        from gustreport.render import beside
+
+        beside.allow()
     with paused_collection():
         status = _run(args)
-        if getattr(args, "ends_process", False):
+        if ends_process:
             gc.freeze()
     return status
 

@@ -8,7 +8,7 @@ import base64
 import datetime as dt
 import os
 import re
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from functools import cache
 from importlib import resources
 from pathlib import Path
@@ -18,7 +18,7 @@ import jinja2
 import markupsafe
 from markupsafe import Markup
 
-from gustreport.charts.svg import SVG_NAMESPACE
+from gustreport.charts.marks import SVG_NAMESPACE
 from gustreport.charts.units import fmt
 from gustreport.errors import CaseError
 
@@ -149,11 +149,42 @@ def _prose(text: str) -> Markup:
     return sym(text)
 
 
+class _CompiledTemplates(jinja2.FileSystemBytecodeCache):
+    """The templates as Jinja2 compiled them, kept between runs in the user's cache
+    directory (Jinja2 compiles the report's 24 templates in a tenth of a second; it keys
+    each by the template file's path and checks it against the source and its own
+    version). Only a speed-up: a cache that cannot be read or written is left alone and
+    the templates are compiled as before."""
+
+    def load_bytecode(self, bucket: Any) -> None:
+        try:
+            super().load_bytecode(bucket)
+        except Exception:  # a damaged or unreadable file: compile the template
+            bucket.reset()
+
+    def dump_bytecode(self, bucket: Any) -> None:
+        try:
+            Path(self.directory).mkdir(parents=True, exist_ok=True)
+            super().dump_bytecode(bucket)
+        except Exception:  # a cache that cannot be written
+            pass
+
+
+def template_cache_folder() -> Path:
+    """Where :func:`environment` keeps the compiled templates: the user's cache
+    directory, one folder per Jinja2 version."""
+    import platformdirs  # a dependency of pint as well
+
+    base = platformdirs.user_cache_path("gustreport", appauthor=False)
+    return base / f"templates-jinja2-{jinja2.__version__}"
+
+
 def environment() -> jinja2.Environment:
     """The Jinja2 environment of every document: packaged templates, autoescape,
-    ``StrictUndefined``."""
+    ``StrictUndefined``; compiled templates kept between runs (:class:`_CompiledTemplates`)."""
     env = jinja2.Environment(
         loader=jinja2.FileSystemLoader(str(templates_folder())),
+        bytecode_cache=_CompiledTemplates(str(template_cache_folder())),
         autoescape=True,
         undefined=jinja2.StrictUndefined,
         keep_trailing_newline=True,
@@ -238,14 +269,45 @@ def document_revision(case: Any) -> str | None:
     return None if case.document is None else case.document.revision
 
 
-def chart(svg: str, name: str, number: int, caption: str, alt: str) -> dict[str, Any]:
+CHART_URL = "gustreport-chart:"
+"""The scheme of a chart drawn on demand, as the PDF's page names it (``<img src=
+"gustreport-chart:NAME">``); the PDF renderer is handed the drawing itself
+(:func:`gustreport.render.pdf.render_archival_pdf`, ``charts``), never fetches it."""
+
+
+class _Drawn:
+    """A chart's inline SVG with its alternative text as ``<title>``, drawn when the page
+    is written (``__html__``: markup the template inserts unescaped)."""
+
+    def __init__(self, draw: Callable[[], str], alt: str) -> None:
+        self.draw, self.alt = draw, alt
+
+    def __html__(self) -> str:
+        # The one place markup enters unescaped: SVG drawn by matplotlib from numbers.
+        return self.draw().replace(">", f"><title>{markupsafe.escape(self.alt)}</title>", 1)
+
+    __str__ = __html__
+
+
+def chart(
+    svg: str | Callable[[], str], name: str, number: int, caption: str, alt: str
+) -> dict[str, Any]:
     """A figure of a page: the inline SVG (browser) with its alternative text as the
-    SVG's ``<title>``, and the same SVG as an ``<img alt>`` (PDF)."""
-    # The one place markup enters unescaped: SVG drawn by matplotlib from numbers.
-    titled = svg.replace(">", f"><title>{markupsafe.escape(alt)}</title>", 1)
+    SVG's ``<title>``, and the same SVG as an ``<img alt>`` (PDF).
+
+    ``svg``: the SVG text, or a function that draws it. A drawn-on-demand chart's
+    ``<img>`` names it (:data:`CHART_URL`) and the figure carries the function as
+    ``draw``, for the PDF renderer; its inline SVG is drawn when the page is written.
+    """
+    if callable(svg):
+        img = f'<img class="chart" alt="{markupsafe.escape(alt)}" src="{CHART_URL}{name}">'
+        inline, draw = _Drawn(svg, alt), svg
+    else:
+        img, inline, draw = svg_image(svg, alt), _Drawn(lambda: svg, alt), None
     return {
-        "svg": Markup(titled),
-        "img": Markup(svg_image(svg, alt)),
+        "svg": Markup(inline.__html__()) if draw is None else inline,
+        "img": Markup(img),
+        "draw": draw,
         "number": number,
         "id": f"fig-{name.replace('_', '-')}",
         "caption": caption,

@@ -17,7 +17,7 @@ import datetime as dt
 import hashlib
 import importlib
 import sys
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator, Mapping
 from pathlib import Path
 from types import ModuleType
 from typing import Any
@@ -25,9 +25,10 @@ from urllib.parse import unquote, urlsplit
 from xml.sax.saxutils import escape
 
 from gustreport.case import Case
+from gustreport.charts.marks import SVG_NAMESPACE
 from gustreport.errors import CaseError
 from gustreport.render import svg_text
-from gustreport.render.document import templates_folder
+from gustreport.render.document import CHART_URL, templates_folder
 
 PDF_VARIANT = "pdf/a-3a"
 YAML_MIME = "application/yaml"  # RFC 9512
@@ -44,7 +45,9 @@ def weasyprint_module() -> ModuleType:
     system where only the look-up finds a library), it is repeated with them.
 
     WeasyPrint also imports fontTools' subsetter (a tenth of a second), which it uses only
-    where HarfBuzz cannot subset a font; it is imported when WeasyPrint first uses it.
+    where HarfBuzz cannot subset a font, and its instancer of variable fonts (with
+    ``fontTools.varLib``, as long again), which the report's fonts never need; each is
+    imported when WeasyPrint first uses it.
     """
     if "weasyprint" in sys.modules:
         return sys.modules["weasyprint"]
@@ -53,7 +56,10 @@ def weasyprint_module() -> ModuleType:
     look_up = ctypes.util.find_library
     ctypes.util.find_library = lambda name: None
     try:
-        with _imported_on_first_use("fontTools.subset"):
+        with (
+            _imported_on_first_use("fontTools.subset"),
+            _imported_on_first_use("fontTools.varLib.instancer", ("instantiateVariableFont",)),
+        ):
             import weasyprint
     except OSError:
         ctypes.util.find_library = look_up
@@ -66,21 +72,36 @@ def weasyprint_module() -> ModuleType:
 
 
 class _ImportedOnFirstUse(ModuleType):
-    """Stands in for a module until one of its attributes is used."""
+    """Stands in for a module until one of its attributes is used; each function named in
+    ``functions`` (which ``from module import function`` takes at once) imports the
+    module when it is first called."""
+
+    def __init__(self, name: str, functions: tuple[str, ...] = ()) -> None:
+        super().__init__(name)
+        for function in functions:
+            setattr(self, function, self._on_call(function))
+
+    def _on_call(self, function: str) -> Callable[..., Any]:
+        def call(*args: Any, **kwargs: Any) -> Any:
+            return getattr(importlib.import_module(self.__name__), function)(*args, **kwargs)
+
+        return call
 
     def __getattr__(self, attr: str) -> Any:
+        if attr.startswith("__"):  # the import system's questions (``__path__``, …)
+            raise AttributeError(attr)
         return getattr(importlib.import_module(self.__name__), attr)
 
 
 @contextlib.contextmanager
-def _imported_on_first_use(name: str) -> Iterator[None]:
+def _imported_on_first_use(name: str, functions: tuple[str, ...] = ()) -> Iterator[None]:
     """While the block imports, ``import name`` gives a stand-in that imports the real
-    module when one of its attributes is first used; afterwards ``name`` imports as ever
-    (whoever holds the stand-in keeps it)."""
+    module when one of its attributes (or of its ``functions``) is first used; afterwards
+    ``name`` imports as ever (whoever holds the stand-in keeps it)."""
     if name in sys.modules:
         yield
         return
-    stand_in = _ImportedOnFirstUse(name)
+    stand_in = _ImportedOnFirstUse(name, functions)
     sys.modules[name] = stand_in
     parent, _, child = name.rpartition(".")
     try:
@@ -148,9 +169,15 @@ def render_archival_pdf(
     when: dt.datetime,
     *,
     revision: str | None = None,
+    charts: Mapping[str, Callable[[], str]] | None = None,
 ) -> bytes:
     """Tagged PDF/A-3a of a page from the packaged templates: the case file attached as
     its source, each ``(bytes, name, description, MIME type)`` of ``data_files`` as data.
+
+    ``charts``: ``{name: draw}`` of the page's drawn-on-demand charts (``<img src=
+    "gustreport-chart:NAME">``, :func:`gustreport.render.document.chart`), each drawn when
+    the layout first needs its size (so they can be drawn beside the layout,
+    :mod:`gustreport.render.beside`).
 
     Title, author, subject and keywords come from the page's ``<title>`` and ``<meta>``
     elements; ``revision`` (the document's revision, when it has document control) is
@@ -177,9 +204,12 @@ def render_archival_pdf(
             for data, name, description, mime in data_files
         ),
     ]
+    # WeasyPrint looks an image up in its cache before it fetches it: the charts wait there.
+    _install_chart_images(weasyprint)
+    cache = {f"{CHART_URL}{name}": _Chart(draw) for name, draw in (charts or {}).items()}
     document = weasyprint.HTML(
         string=html, base_url=templates_folder().as_uri() + "/", url_fetcher=fetcher
-    ).render()
+    ).render(cache=cache)
 
     def finish(document: Any, pdf: Any) -> None:
         _unique_associated_files(document, pdf)
@@ -190,6 +220,62 @@ def render_archival_pdf(
     if fetcher.refused:
         raise RefusedURLError(f"the report asked for refused resources: {fetcher.refused}")
     return pdf
+
+
+class _Chart:
+    """A drawn-on-demand chart waiting in WeasyPrint's image cache: made an SVG image
+    (:class:`_ChartImage`) by :func:`_install_chart_images` when the page names it."""
+
+    def __init__(self, draw: Callable[[], str]) -> None:
+        self.draw = draw
+
+
+class _ChartImage:
+    """The SVG image WeasyPrint would have made of the chart's ``data:`` URI, made when
+    the layout first asks for the chart's size."""
+
+    def __init__(self, draw: Callable[[], str], url: str, fetcher: Any, context: Any):
+        self._draw, self._url, self._fetcher, self._context = draw, url, fetcher, context
+        self._image: Any = None
+
+    def _svg_image(self) -> Any:
+        if self._image is None:
+            from xml.etree import ElementTree
+
+            from weasyprint.images import SVGImage
+
+            document = self._draw().replace("<svg ", f'<svg xmlns="{SVG_NAMESPACE}" ', 1)
+            tree = ElementTree.fromstring(document.encode("utf-8"))
+            self._image = SVGImage(tree, self._url, self._fetcher, self._context)
+        return self._image
+
+    def get_intrinsic_size(self, image_resolution: float, font_size: float) -> Any:
+        return self._svg_image().get_intrinsic_size(image_resolution, font_size)
+
+    def draw(self, stream: Any, width: float, height: float, style: Any) -> None:
+        self._svg_image().draw(stream, width, height, style)
+
+
+def _install_chart_images(weasyprint: ModuleType) -> None:
+    """Let WeasyPrint's image look-up turn a :class:`_Chart` of its cache into an SVG
+    image with the layout's context, as it makes one of a fetched SVG (once per process;
+    any other image is looked up as ever)."""
+    import weasyprint.document as document_module
+
+    look_up = document_module.original_get_image_from_uri
+    if getattr(look_up, "charts", False):
+        return
+
+    def get_image_from_uri(cache: Any, url_fetcher: Any, options: Any, url: str,
+                           forced_mime_type: Any = None, context: Any = None,
+                           orientation: Any = "from-image") -> Any:  # fmt: skip
+        waiting = cache.get(url) if isinstance(cache, dict) else None
+        if isinstance(waiting, _Chart):
+            cache[url] = _ChartImage(waiting.draw, url, url_fetcher, context)
+        return look_up(cache, url_fetcher, options, url, forced_mime_type, context, orientation)
+
+    get_image_from_uri.charts = True  # type: ignore[attr-defined]
+    document_module.original_get_image_from_uri = get_image_from_uri
 
 
 def _xmp_version(pdf: Any, revision: str) -> None:

@@ -24,7 +24,7 @@ from typing import Any
 from gustreport.analysis.notices import CHART_BOX
 from gustreport.analysis.results import Results
 from gustreport.case import Case
-from gustreport.charts.case import report_figures
+from gustreport.charts.plan import CASE_FIGURES, report_drawings
 from gustreport.charts.units import Presentation, fmt
 from gustreport.core.constants import G0, RHO0
 from gustreport.output.folder import (
@@ -36,6 +36,7 @@ from gustreport.output.folder import (
 )
 from gustreport.output.serialize import results_yaml
 from gustreport.render import summary
+from gustreport.render.beside import Drawings
 from gustreport.render.document import (
     DRAFT,
     chart,
@@ -460,12 +461,14 @@ def _metadata(case: Case, results: Results, document: dict) -> dict:
     return {"title": title, "authors": authors, "keywords": keywords}
 
 
-def _figures(case: Case, results: Results, units: Presentation) -> dict[str, dict]:
+def _figures(
+    case: Case, results: Results, units: Presentation, drawings: Drawings
+) -> dict[str, dict]:
     texts = figure_texts(case, results, units)
     figures = {}
-    for n, (name, svg) in enumerate(report_figures(results, units).items(), start=1):
+    for n, name in enumerate(CASE_FIGURES, start=1):
         text = texts[name]
-        figures[name] = chart(svg, name, n, text.caption, text.alt)
+        figures[name] = chart(drawings.source(name), name, n, text.caption, text.alt)
     return figures
 
 
@@ -489,16 +492,28 @@ def _envelope(case: Case, units: Presentation, first_figure: int) -> dict | None
 
 
 def report_context(
-    case: Case, results: Results, verification: Verification | None, when: dt.datetime
+    case: Case,
+    results: Results,
+    verification: Verification | None,
+    when: dt.datetime,
+    drawings: Drawings | None = None,
 ) -> dict:
-    """Everything the template shows, as plain values (case text stays plain text)."""
+    """Everything the template shows, as plain values (case text stays plain text).
+
+    ``drawings``: the charts (:func:`gustreport.charts.case.report_drawings` in the
+    case's units, perhaps drawn beside, :mod:`gustreport.render.beside`); by default
+    each is drawn here when the page first needs it.
+    """
     units = Presentation(case.report.units)
+    if drawings is None:
+        drawings = Drawings(report_drawings(results, units))
+    sources = {name: drawings.source(name) for name in drawings.plan}
     shown = _verification(verification)
     sections = [
         {"id": f"sec-{sid}", "key": sid, "number": i + 1, "title": title}
         for i, (sid, title) in enumerate(shown_sections(case, results, shown))
     ]
-    figures = _figures(case, results, units)
+    figures = _figures(case, results, units, drawings)
     document = document_control(case, when)
     meta = _metadata(case, results, document)
     found = summary.criteria(case, results)
@@ -537,8 +552,8 @@ def report_context(
         "sources": _sources(results),
         "basis_details": _basis_details(results, units),
         "mission": _mission(results, units),
-        "tuned_gust": tuned_gust_view(results, figures, units),  # adds its figures, numbered on
-        "vn": vn_view(results, figures, units),  # adds its figure, numbered on
+        "tuned_gust": tuned_gust_view(results, figures, sources, units),  # adds its figures
+        "vn": vn_view(results, figures, sources, units),  # adds its figure, numbered on
         "envelope": _envelope(case, units, len(figures) + 1),
         "paper": paper_sample(case, results),
         "references": references(case, results),
@@ -588,8 +603,25 @@ def render_report(
     case has an envelope block, envelope.csv.
     """
     when = report_datetime()
-    context = report_context(case, results, verification, when)
-    html, html_for_pdf = _pages(context, (False, True))
+    units = Presentation(case.report.units)
+    # The charts drawn beside the PDF's layout where allowed (render/beside.py); the
+    # browser's page, which holds them inline, is written once the PDF is done.
+    drawings = Drawings(report_drawings(results, units), beside=True)
+    try:
+        return _report_files(case, results, verification, when, drawings)
+    finally:
+        drawings.close()
+
+
+def _report_files(
+    case: Case,
+    results: Results,
+    verification: Verification | None,
+    when: dt.datetime,
+    drawings: Drawings,
+) -> dict[str, bytes]:
+    context = report_context(case, results, verification, when, drawings)
+    (html_for_pdf,) = _pages(context, (True,))
     data = [(results_yaml(results).encode("utf-8"), RESULTS_FILE,
              f"Results of case {case.id} (gustreport/results/v1)", YAML_MIME)]  # fmt: skip
     if context["envelope"] is not None:
@@ -602,5 +634,7 @@ def render_report(
         data,
         when,
         revision=document_revision(case),
+        charts={name: f["draw"] for name, f in context["figures"].items() if f["draw"]},
     )
+    (html,) = _pages(context, (False,))
     return {REPORT_HTML: html.encode("utf-8"), REPORT_PDF: pdf}

@@ -7,10 +7,11 @@ added to the report's figure table after those already there, so they are number
 
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping
 from typing import Any
 
 from gustreport.analysis.results import Results
-from gustreport.charts.tuned_gust import tuned_gust_figures
+from gustreport.charts.plan import TUNED_GUST_FIGURES
 from gustreport.charts.units import SI, Presentation
 from gustreport.render.document import chart, fmt
 
@@ -45,24 +46,29 @@ FIGURE_TEXTS = {
 says what the chart shows, for the tagged PDF)."""
 
 
-def register_figures(figures: dict[str, dict[str, Any]], svgs: dict[str, str]) -> None:
-    """Add ``svgs`` to the report's ``figures`` table, numbered after the last one, as
-    :func:`gustreport.render.document.chart` makes them (inline SVG with its alternative
-    text, and the same SVG as an ``<img alt>`` for the PDF)."""
-    for name, svg in svgs.items():
+def register_figures(
+    figures: dict[str, dict[str, Any]], drawings: Mapping[str, Callable[[], str]]
+) -> None:
+    """Add ``drawings`` (``{name: draw}``) to the report's ``figures`` table, numbered
+    after the last one, as :func:`gustreport.render.document.chart` makes them (inline
+    SVG with its alternative text, and the same SVG as an ``<img alt>`` for the PDF)."""
+    for name, draw in drawings.items():
         caption, alt = FIGURE_TEXTS[name]
-        figures[name] = chart(svg, name, len(figures) + 1, caption, alt)
+        figures[name] = chart(draw, name, len(figures) + 1, caption, alt)
 
 
 def tuned_gust_view(
-    results: Results, figures: dict[str, dict[str, Any]], units: Presentation = SI
+    results: Results,
+    figures: dict[str, dict[str, Any]],
+    drawings: Mapping[str, Callable[[], str]],
+    units: Presentation = SI,
 ) -> dict[str, Any] | None:
     """The rows of the tuned-gust section in the report's ``units``, or None when the case
-    does not ask for it."""
+    does not ask for it; its figures (``drawings``, by name) added to ``figures``."""
     t = results.tuned_gust
     if t is None:
         return None
-    register_figures(figures, tuned_gust_figures(t, units))
+    register_figures(figures, {name: drawings[name] for name in TUNED_GUST_FIGURES})
     fp = t.flight_profile
     speed = units.label("gust_velocity") + " EAS"
     profile = []

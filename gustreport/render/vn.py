@@ -6,11 +6,11 @@ Called from :func:`gustreport.render.report.report_context` by one line.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping
 from typing import Any
 
 from gustreport.analysis.results import FlightEnvelopeResults, LoadFactorResults, Results
 from gustreport.charts.units import SI, Presentation
-from gustreport.charts.vn import vn_figures
 from gustreport.render.document import fmt
 from gustreport.render.tuned_gust import register_figures
 
@@ -26,14 +26,17 @@ SPEED_NAMES = {
 
 
 def vn_view(
-    results: Results, figures: dict[str, dict[str, Any]], units: Presentation = SI
+    results: Results,
+    figures: dict[str, dict[str, Any]],
+    drawings: Mapping[str, Callable[[], str]],
+    units: Presentation = SI,
 ) -> dict[str, Any] | None:
     """The rows of the V-n section in the report's ``units``, or None when the case gives
-    no flight_envelope."""
+    no flight_envelope; its figure (``drawings["vn_diagram"]``) added to ``figures``."""
     fe = results.flight_envelope
     if fe is None:
         return None
-    register_figures(figures, vn_figures(fe, units))
+    register_figures(figures, {"vn_diagram": drawings["vn_diagram"]})
     return {
         "category": fe.category or "not given",
         "basis": fe.discrete_basis,

@@ -35,3 +35,51 @@ def test_a_run_leaves_numpys_unused_submodules_unloaded_and_they_load_when_used(
     assert done.stdout.splitlines()[-1] == "0 True [] ('', 2.5) True"
     assert done.stderr == ""  # no warning about the 3D projection
     assert (tmp_path / "paper-sample" / "results.yaml").is_file()
+
+
+def test_a_report_run_draws_its_charts_in_a_child_and_never_imports_matplotlib(tmp_path):
+    """``gustreport run`` of one case (HTML and PDF) forks a child that draws the charts
+    while the main process lays out the PDF (render/beside.py); the main process itself
+    never imports matplotlib."""
+    code = (
+        "import sys\n"
+        f"sys.argv = ['gustreport', 'run', {str(CASES / 'paper-sample.yaml')!r},"
+        f" '--quiet', '--out', {str(tmp_path)!r}]\n"
+        "from gustreport.render import beside\n"
+        "children = []\n"
+        "fork = beside.Drawings._fork\n"
+        "def recorded(self):\n"
+        "    fork(self)\n"
+        "    children.append(self.pid)\n"
+        "beside.Drawings._fork = recorded\n"
+        "from gustreport.commands.cli import main\n"
+        "status = main()\n"
+        "print(status, len(children), children[0] is not None, 'matplotlib' in sys.modules)\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.splitlines()[-1] == "0 1 True False"
+    assert (tmp_path / "paper-sample" / "report.pdf").read_bytes().startswith(b"%PDF")
+
+
+def test_a_report_drawn_on_two_cores_is_byte_for_byte_the_one_drawn_on_one(tmp_path, monkeypatch):
+    """The files of ``gustreport run`` (charts drawn in a child) are those of a run in
+    this process (``main(argv)``: no child, each chart drawn when the page needs it),
+    with the same SOURCE_DATE_EPOCH; a case with the tuned gust and a V-n diagram too."""
+    import os
+
+    from gustreport.commands.cli import main
+
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "1765000000")
+    for case in ("paper-sample.yaml", "utility-single-us.yaml"):
+        one, two = tmp_path / f"one-{case}", tmp_path / f"two-{case}"
+        assert main(["run", str(CASES / case), "--quiet", "--out", str(one)]) == 0
+        done = subprocess.run(
+            [sys.executable, "-m", "gustreport", "run", str(CASES / case), "--quiet",
+             "--out", str(two)],
+            capture_output=True, text=True, env={**os.environ},
+        )  # fmt: skip
+        assert done.returncode == 0, done.stderr
+        (folder,) = [p.name for p in one.iterdir() if p.is_dir()]
+        for name in ("report.pdf", "report.html", "results.yaml"):
+            assert (one / folder / name).read_bytes() == (two / folder / name).read_bytes(), name

@@ -8,6 +8,8 @@ import sys
 
 import pytest
 
+from tests.conftest import missing
+
 CODE = """
 import subprocess
 spawned = []
@@ -59,3 +61,41 @@ def test_fonttools_subsetter_is_imported_when_weasyprint_first_uses_it():
         [sys.executable, "-c", code], check=True, capture_output=True, text=True
     ).stdout.strip()
     assert out == "False True False"
+
+
+def test_the_variable_font_instancer_is_imported_when_weasyprint_first_calls_it():
+    """WeasyPrint's ``from fontTools.varLib.instancer import instantiateVariableFont``
+    takes a function that imports fontTools.varLib (a tenth of a second) on its first
+    call, and then calls the real one (here on an empty font, which has no variation
+    axes: fontTools' own refusal)."""
+    code = (
+        "import sys\n"
+        "from gustreport.render.pdf import weasyprint_module\n"
+        "weasyprint_module()\n"
+        "import weasyprint.pdf.fonts as fonts\n"
+        "before = [m for m in sys.modules if m.startswith('fontTools.varLib')]\n"
+        "from fontTools.ttLib import TTFont\n"
+        "try:\n"
+        "    fonts.instantiateVariableFont(TTFont(), {})\n"
+        "except ValueError as error:\n"
+        "    raised = str(error)\n"
+        "print(before, 'fontTools.varLib.instancer' in sys.modules, raised)\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], check=True, capture_output=True, text=True
+    ).stdout.strip()
+    assert out == "[] True Missing required table fvar"
+
+
+def test_weasyprint_finds_harfbuzz_subset_to_subset_the_fonts():
+    """WeasyPrint subsets the PDF's fonts with HarfBuzz-Subset (a tenth of the time of
+    its fontTools fallback, which it warns a later version will drop); make test installs
+    libharfbuzz-subset0 (scripts/system-packages.sh). The import under our library look-
+    ups finds it by its soname."""
+    from gustreport.render.pdf import weasyprint_module
+
+    weasyprint_module()
+    from weasyprint.text.ffi import harfbuzz_subset
+
+    if harfbuzz_subset is None:
+        missing("HarfBuzz-Subset", "apt-get install libharfbuzz-subset0")

@@ -26,6 +26,7 @@ import pytest
 from gustreport.analysis import analyze
 from gustreport.case import load_case
 from gustreport.charts import case as charts
+from gustreport.charts.plan import CASE_FIGURES, report_drawings
 from gustreport.commands.pipeline import run_case
 from gustreport.output.folder import OutputFolder
 from gustreport.render.document import fmt, report_datetime, sym, templates_folder
@@ -108,7 +109,13 @@ def quick_charts(sample_figures: dict[str, str], monkeypatch: pytest.MonkeyPatch
     """Reuse the sample's chart SVG (charts have their own tests) to keep this file fast."""
     from gustreport.render import report
 
-    monkeypatch.setattr(report, "report_figures", lambda results, units: sample_figures)
+    def drawings(results, units):
+        plan = report_drawings(results, units)
+        return {name: (lambda svg=sample_figures[name]: svg) for name in CASE_FIGURES} | {
+            name: draw for name, draw in plan.items() if name not in CASE_FIGURES
+        }
+
+    monkeypatch.setattr(report, "report_drawings", drawings)
 
 
 @pytest.fixture(scope="module")

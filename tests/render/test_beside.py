@@ -1,0 +1,82 @@
+"""The report's charts drawn beside the main process (render/beside.py): in a forked
+child where the program allows it, here otherwise or where the child fails; the same SVG
+text either way, and nothing left running."""
+
+from __future__ import annotations
+
+import os
+import time
+
+import pytest
+
+from gustreport.render import beside
+
+
+def _plan(*names: str, fail_in_child: tuple[str, ...] = ()) -> dict:
+    main = os.getpid()
+
+    def draw(name: str) -> str:
+        if os.getpid() != main and name in fail_in_child:
+            os._exit(3)  # the child dies on this figure
+        return f"<svg>{name} drawn by {'child' if os.getpid() != main else 'main'}</svg>"
+
+    return {name: (lambda name=name: draw(name)) for name in names}
+
+
+@pytest.fixture
+def allowed():
+    assert hasattr(os, "fork"), "the platforms gustreport runs on can fork"
+    beside.allow()
+    try:
+        yield
+    finally:
+        beside.allow(False)
+
+
+def test_allowed_the_figures_are_drawn_in_a_child_in_order(allowed):
+    drawings = beside.Drawings(_plan("a", "b", "c"), beside=True)
+    assert drawings.pid is not None
+    try:
+        assert drawings.svg("b") == "<svg>b drawn by child</svg>"  # waits past "a"
+        assert list(drawings.drawn) == ["a", "b"]
+        assert drawings.source("a")() == "<svg>a drawn by child</svg>"
+        assert drawings.svg("c") == "<svg>c drawn by child</svg>"
+    finally:
+        drawings.close()
+    assert drawings.pid is None
+
+
+def test_not_allowed_or_not_asked_the_figures_are_drawn_here_on_first_use(allowed):
+    here = beside.Drawings(_plan("a", "b"))  # beside not asked
+    assert here.pid is None
+    assert here.svg("b") == "<svg>b drawn by main</svg>"
+    assert list(here.drawn) == ["b"]
+    beside.allow(False)
+    not_allowed = beside.Drawings(_plan("a"), beside=True)
+    assert not_allowed.pid is None
+    assert not_allowed.svg("a") == "<svg>a drawn by main</svg>"
+
+
+def test_a_child_that_dies_leaves_the_rest_to_the_main_process(allowed):
+    drawings = beside.Drawings(_plan("a", "b", "c", fail_in_child=("b",)), beside=True)
+    pid = drawings.pid
+    assert drawings.svg("c") == "<svg>c drawn by main</svg>"
+    assert drawings.svg("a") == "<svg>a drawn by child</svg>"  # received before it died
+    assert drawings.svg("b") == "<svg>b drawn by main</svg>"
+    assert drawings.pid is None
+    with pytest.raises(ChildProcessError):  # reaped: no zombie left
+        os.waitpid(pid, 0)
+
+
+def test_drawings_no_longer_wanted_end_the_child(allowed):
+    """close() kills a child still drawing (here one that would draw for an hour) and
+    reaps it; nothing is left running."""
+    drawings = beside.Drawings({"slow": lambda: time.sleep(3600) or "<svg/>"}, beside=True)
+    pid = drawings.pid
+    assert pid is not None
+    drawings.close()
+    assert drawings.pid is None
+    with pytest.raises(ChildProcessError):  # reaped: no zombie left
+        os.waitpid(pid, 0)
+    with pytest.raises(ProcessLookupError):  # and gone
+        os.kill(pid, 0)
