@@ -18,6 +18,11 @@ figure. The CPU time counts the child that draws the charts beside the PDF's lay
 (render/beside.py): the two cores shorten the wall-clock time, not the CPU time.
 
     .venv/bin/python benchmarks/report.py [--runs 5] [--release 366c550] [--case CASE]
+                                          [--same-case]
+
+``--same-case``: both versions run the release's copy of the case file, so that a case
+file that has since grown (cases/utility-single-us.yaml asks for a mission, a V-n diagram
+and document control the release's copy does not) compares the same work.
 """
 
 from __future__ import annotations
@@ -88,6 +93,12 @@ def main() -> None:
     parser.add_argument("--runs", type=int, default=5, help="timed runs of each (default 5)")
     parser.add_argument("--release", default=RELEASE, help=f"the release (default {RELEASE})")
     parser.add_argument("--case", default="cases/paper-sample.yaml", help="case, repo-relative")
+    parser.add_argument(
+        "--same-case",
+        action="store_true",
+        help="both run the release's copy of the case (the same inputs, the same sections "
+        "asked for), not each its own",
+    )
     args = parser.parse_args()
 
     with tempfile.TemporaryDirectory(prefix="gustreport-bench-") as tmp:
@@ -116,7 +127,8 @@ def main() -> None:
             for mode, extra in modes.items():
                 for name, (env, checkout) in versions.items():
                     out = folder / f"out-{name}"
-                    cmd = [sys.executable, "-m", "gustreport", "run", str(checkout / args.case),
+                    case = (sources["release"] if args.same_case else checkout) / args.case
+                    cmd = [sys.executable, "-m", "gustreport", "run", str(case),
                            "--out", str(out), "--force", *extra]  # fmt: skip
                     seconds = timed(cmd, env, cwd)
                     if i > 0:  # the first round warms the caches
@@ -124,7 +136,8 @@ def main() -> None:
 
     print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
           f"load average {os.getloadavg()[0]:.1f}; Python {platform.python_version()}")  # fmt: skip
-    print(f"case {args.case}; release {args.release}; {args.runs} cold runs each")
+    copy = "the release's copy for both" if args.same_case else "each version's own copy"
+    print(f"case {args.case} ({copy}); release {args.release}; {args.runs} cold runs each")
     print("(wall: elapsed time; CPU: user + system time of the process, which another load")
     print(" on the machine disturbs less; median and fastest run)")
     print(f"{'':12s} {'':5s} {'':6s} {'release':>9s} {'new':>9s} {'new/release':>12s}")
