@@ -4,10 +4,12 @@ chart only when the layout reaches it, and draws it only when the pages are pain
 A single report so uses the machine's second processor core.
 
 Only where the program allows it (:func:`allow`: ``gustreport run`` of one case, whose
-process ends with it; a batch already runs one case per core) and where the system can
-fork. The child runs exactly the functions the main process would, on the same objects,
-so the SVG text is the same byte for byte; should the child fail in any way, the main
-process draws what it has not received itself.
+process ends with it; a batch already runs one case per core), where the system can
+fork, and while the process has a single thread (a fork copies the locks other threads
+hold, never the threads that would release them). The child runs exactly the functions
+the main process would, on the same objects, so the SVG text is the same byte for byte;
+should the child fail in any way, the main process draws what it has not received
+itself.
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ import pickle
 import signal
 import struct
 import sys
+import threading
 from collections.abc import Callable, Iterator
 from typing import Any
 
@@ -39,8 +42,7 @@ class Drawings:
         self.drawn: dict[str, str] = {}
         self.pid: int | None = None
         self.pipe: Any = None
-        # macOS: its system libraries do not survive a fork of a process that uses them
-        if beside and _ALLOWED[0] and hasattr(os, "fork") and sys.platform != "darwin" and plan:
+        if beside and plan and _can_fork():
             self._fork()
 
     def source(self, name: str) -> Callable[[], str]:
@@ -102,6 +104,17 @@ class Drawings:
         with contextlib.suppress(ProcessLookupError):  # it has ended already
             os.kill(pid, signal.SIGKILL)
         os.waitpid(pid, 0)
+
+
+def _can_fork() -> bool:
+    # macOS: its system libraries do not survive a fork of a process that uses them
+    forks = hasattr(os, "fork") and sys.platform != "darwin"
+    return _ALLOWED[0] and forks and single_threaded()
+
+
+def single_threaded() -> bool:
+    """True while this process runs one thread only."""
+    return threading.active_count() == 1
 
 
 def _frames(plan: dict[str, Callable[[], str]]) -> Iterator[bytes]:

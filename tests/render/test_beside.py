@@ -23,9 +23,16 @@ def _plan(*names: str, fail_in_child: tuple[str, ...] = ()) -> dict:
     return {name: (lambda name=name: draw(name)) for name in names}
 
 
+SINGLE_THREADED = beside.single_threaded
+
+
 @pytest.fixture
-def allowed():
+def allowed(monkeypatch):
+    """Forks allowed, as in ``gustreport run`` of one case. The test process counts as
+    single-threaded: threads that earlier tests of the suite leave behind cannot disturb
+    a child that only runs these plans (the check itself is tested on its own below)."""
     assert hasattr(os, "fork"), "the platforms gustreport runs on can fork"
+    monkeypatch.setattr(beside, "single_threaded", lambda: True)
     beside.allow()
     try:
         yield
@@ -55,6 +62,23 @@ def test_not_allowed_or_not_asked_the_figures_are_drawn_here_on_first_use(allowe
     not_allowed = beside.Drawings(_plan("a"), beside=True)
     assert not_allowed.pid is None
     assert not_allowed.svg("a") == "<svg>a drawn by main</svg>"
+
+
+def test_no_child_while_another_thread_runs(allowed, monkeypatch):
+    """A fork copies the locks other threads hold: with a second thread, drawn here."""
+    import threading
+
+    monkeypatch.setattr(beside, "single_threaded", SINGLE_THREADED)
+    stop = threading.Event()
+    thread = threading.Thread(target=stop.wait)
+    thread.start()
+    try:
+        drawings = beside.Drawings(_plan("a"), beside=True)
+        assert drawings.pid is None
+        assert drawings.svg("a") == "<svg>a drawn by main</svg>"
+    finally:
+        stop.set()
+        thread.join()
 
 
 def test_a_child_that_dies_leaves_the_rest_to_the_main_process(allowed):
