@@ -24,8 +24,9 @@ def test_cumulative_r6_without_attenuation_reaches_the_truncated_reference(point
 
 def test_cumulative_integrals_with_faint_attenuation_reach_the_references():
     """ak0 = 1e-6: all four reach the untruncated references at β = ∞, R_6 through a tail
-    that holds half of it."""
+    that holds half of it. At 1e-12, the method's accuracy (measured: 5e-15): the tail
+    beyond β = 1e6 in R_2 with β^3 in place of β^2 adds 5e-12, and that shows."""
     point = (1e-6, 21.2, 0.292, None)
     R = cumulative_response_integrals(*point[:3], np.array([50.0, np.inf]))
-    np.testing.assert_allclose(R[-1], TAIL_REFERENCES[point], rtol=RTOL, atol=0)
+    np.testing.assert_allclose(R[-1], TAIL_REFERENCES[point], rtol=1e-12, atol=0)
     assert R[0, 3] < 0.5 * R[1, 3]

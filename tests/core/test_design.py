@@ -146,6 +146,38 @@ def test_fg_validation():
         flight_profile_factor(FlightProfile(F_g=0.0, Z_mo_m=1e4), 0.0)
 
 
+@pytest.mark.parametrize("Z_mo", [0.0, -1.0, math.inf, math.nan])
+def test_fg_refuses_a_z_mo_that_is_not_a_positive_altitude(Z_mo):
+    profiles = (FlightProfile(F_g=0.8, Z_mo_m=Z_mo), FlightProfile(R1=0.8, R2=0.7, Z_mo_m=Z_mo))
+    for profile in profiles:
+        with pytest.raises(ValueError, match="Z_mo"):
+            flight_profile_factor(profile, 0.0)
+    with pytest.raises(ValueError, match="Z_mo"):
+        flight_profile_factor_parts(0.8, 0.7, Z_mo)
+
+
+def test_fg_parts_z_mo_limits_and_the_250000_ft_constant():
+    """Z_mo anywhere in (0, 250,000 ft): 0.5 m is accepted, the constant itself is not; the
+    constant is a parameter (F_gz = 1 - Z_mo/constant) and reaches every function."""
+    F_gz, _ = flight_profile_factor_parts(1.0, 1.0, 0.5)
+    assert F_gz == 1.0 - 0.5 / (250_000 * FT)
+    with pytest.raises(ValueError, match="Z_mo"):
+        flight_profile_factor_parts(1.0, 1.0, 250_000 * FT)
+    # a constant of 100,000 ft with Z_mo = 25,000 ft: F_gz = 0.75, F_gm = 1 (R1 = R2 = 1)
+    k = 100_000 * FT
+    assert flight_profile_factor_parts(1.0, 1.0, 25_000 * FT, k)[0] == pytest.approx(0.75)
+    assert sea_level_flight_profile_factor(1.0, 1.0, 25_000 * FT, k) == pytest.approx(0.875)
+    prof = FlightProfile(R1=1.0, R2=1.0, Z_mo_m=25_000 * FT)
+    assert flight_profile_factor(prof, 0.0, k) == pytest.approx(0.875, rel=1e-15)
+
+
+def test_fg_of_a_float_altitude_is_a_float():
+    prof = FlightProfile(F_g=0.8, Z_mo_m=10_000.0)
+    for h in (0.0, 5000.0, 10_000.0, 12_000.0, 5000):
+        assert type(flight_profile_factor(prof, h)) is float
+    assert flight_profile_factor(prof, 5000.0) == pytest.approx(0.9, rel=1e-15)
+
+
 def test_design_values():
     dv = design_values(25.91, 0.081, 1198.0)
     assert isinstance(dv, DesignValues)

@@ -13,6 +13,7 @@ from gustreport.core.discrete import (
     VerticalTail,
     derived_gust_velocity,
     discrete_gust,
+    equivalent_airspeed,
     gust_alleviation_factor,
     mass_ratio,
     normal_load_factor_increment,
@@ -171,3 +172,14 @@ def test_invalid_inputs_raise(bad):
         mass_ratio(bad, 1.0, 1.0, 1.0)
     with pytest.raises(ValueError):
         gust_alleviation_factor(bad)
+
+
+def test_equivalent_airspeed_by_hand_and_its_refusals():
+    """V_e = V (ρ/ρ0)^½: at ρ = ρ0/4 half the true airspeed; floats, arrays and a mix."""
+    assert equivalent_airspeed(100.0, RHO0 / 4) == pytest.approx(50.0, rel=1e-15)
+    got = equivalent_airspeed(100.0, np.array([RHO0, RHO0 / 4]))
+    np.testing.assert_allclose(got, [100.0, 50.0], rtol=1e-15)
+    np.testing.assert_allclose(equivalent_airspeed(np.array([100.0, 60.0]), RHO0 / 4), [50, 30])
+    for speed, density, name in ((-1.0, 1.0, "speed_tas"), (100.0, 0.0, "density")):
+        with pytest.raises(ValueError, match=name):
+            equivalent_airspeed(speed, density)

@@ -116,23 +116,41 @@ def test_references_cover_the_special_cases():
 
 
 # (c) coincident poles: the closed form declines, the result stays exact ------------------
-@pytest.mark.parametrize(
-    ("zeta", "sk0"),
-    [
-        (1.0, 20.0),  # critical damping: double resonance pole at i
-        (1.0, 1.0),  # and the Dryden double pole there too
-        (3.0, 1 / (3.0 - math.sqrt(8.0))),  # resonance pole i p1 = Dryden pole i/sk0
-        (3.0, 1 / (3.0 + math.sqrt(8.0))),  # resonance pole i p2 = Dryden pole i/sk0
-    ],
-)
+COINCIDENT = [
+    (1.0, 20.0),  # critical damping: double resonance pole at i
+    (1.0, 1.0),  # and the Dryden double pole there too
+    (3.0, 1 / (3.0 - math.sqrt(8.0))),  # resonance pole i p1 = Dryden pole i/sk0
+    (3.0, 1 / (3.0 + math.sqrt(8.0))),  # resonance pole i p2 = Dryden pole i/sk0
+]
+# _mp_dryden(0.03, sk0, zeta, 10.0) (30 digits) at those points, recomputed by
+# test_coincident_pole_references_mpmath (slow; kept here so that `make mutation`, which
+# runs this check for every mutant of the integrals, takes milliseconds over it)
+COINCIDENT_REFERENCES = {
+    COINCIDENT[0]: (0.8936581582021572, 0.03224731543468084, 0.0324029939748804,
+                    0.3149456108060181),
+    COINCIDENT[1]: (0.24607655688968746, 0.1196377091295332, 0.4107627350618591,
+                    5.65069835500104),
+    COINCIDENT[2]: (0.3728762518067926, 0.016764469882916667, 0.03076614532070878,
+                    0.5228473782252298),
+    COINCIDENT[3]: (0.01422858027999118, 0.009201840743846116, 0.3403087512218125,
+                    6.977559204662875),
+}  # fmt: skip
+
+
+@pytest.mark.parametrize(("zeta", "sk0"), COINCIDENT)
 def test_coincident_poles_fall_back_to_quadrature(zeta, sk0):
     pt = [np.array([x]) for x in (0.03, sk0, zeta, 10.0)]
     with np.errstate(all="ignore"):
         _, cond = closed_form_integrals(*pt)
     assert not cond[0] <= COND_MAX
-    ref = np.array([float(x) for x in _mp_dryden(0.03, sk0, zeta, 10.0)])
     got = response_integrals(0.03, sk0, zeta, 10.0, spectrum="dryden")
-    np.testing.assert_allclose(got, ref, rtol=RTOL)
+    np.testing.assert_allclose(got, COINCIDENT_REFERENCES[zeta, sk0], rtol=RTOL)
+
+
+@pytest.mark.parametrize(("zeta", "sk0"), COINCIDENT)
+def test_coincident_pole_references_mpmath(zeta, sk0):
+    ref = [float(x) for x in _mp_dryden(0.03, sk0, zeta, 10.0)]
+    np.testing.assert_allclose(ref, COINCIDENT_REFERENCES[zeta, sk0], rtol=1e-15)
 
 
 def _mp_dryden(ak0, sk0, zeta, beta_max):

@@ -308,12 +308,36 @@ def test_cumulative_against_mpmath():
 def test_cumulative_errors():
     with pytest.raises(ValueError, match="scalars"):
         cumulative_response_integrals([0.1, 0.2], 20.0, 0.3, [1.0])
+    for sk0, zeta in (([20.0], 0.3), (20.0, [0.3])):  # any one of the three
+        with pytest.raises(ValueError, match="scalars"):
+            cumulative_response_integrals(0.1, sk0, zeta, [1.0])
     with pytest.raises(ValueError, match="increasing"):
         cumulative_response_integrals(0.1, 20.0, 0.3, [2.0, 1.0])
     with pytest.raises(ValueError, match="beta"):
         cumulative_response_integrals(0.1, 20.0, 0.3, [-1.0, 1.0])
     with pytest.raises(ValueError, match="diverges"):
         cumulative_response_integrals(0.0, 20.0, 0.3, [1.0, np.inf])
+
+
+@pytest.mark.parametrize("spectrum", SPECTRA)
+@pytest.mark.parametrize(
+    "point",
+    [
+        (0.03, 21.2, 0.6),  # resonant scheme; segment 3 is empty (w = beta_r/2)
+        (90.0, 0.5, 0.3),  # ak0 > 4: the panels that follow the cut-off below beta = 2
+        (0.03, 21.2, 0.95),  # the first damping of the heavily damped scheme
+        (0.03, 21.2, 2.0),
+    ],
+)
+def test_cumulative_to_infinity_is_the_whole_integral(spectrum, point):
+    """The pieces of cumulative_response_integrals sum to response_integrals (untruncated)
+    at beta = inf, through segments that are empty, the cut-off panels of a large ak0 and
+    both schemes; a repeated beta adds an interval of length zero (exactly nothing)."""
+    beta = np.array([0.5, 1.0, 1.0, 3.0, np.inf])
+    c = cumulative_response_integrals(*point, beta, spectrum=spectrum)
+    np.testing.assert_allclose(c[-1], response_integrals(*point, spectrum=spectrum), rtol=1e-11)
+    np.testing.assert_array_equal(c[1], c[2])
+    assert np.all(np.diff(c, axis=0) >= 0)
 
 
 # (h) damping beyond the paper: 0 < zeta <= 10 ------------------------------------------

@@ -100,3 +100,51 @@ def test_one_term_missions_always_solve():
                              rng.uniform(0.5, 5.0), 0.0, 3.0)  # fmt: skip
         load = design_load_at_rate([seg], 2e-5)
         assert abs(exceedance_rate(load.increment, [seg]) / 2e-5 - 1) < 1e-9
+
+
+def test_one_segment_closed_form_where_the_bracket_must_grow():
+    """A one-term mission whose closed-form bound b Ā ln(n A/rate) falls, by rounding, just
+    below the root (found by a search over random missions): the bracket is widened and
+    the root is still the hand solution; the 1-g response defaults to 0."""
+    t, n0, a_bar, p1, b1 = (0.18127732756326043, 2.7891139308019497, 0.21388182099903313,
+                            0.674518381919277, 2.1861635922573814)  # fmt: skip
+    res = design_load_at_rate([seg(t=t, n0=n0, a_bar=a_bar, p1=p1, b1=b1)])
+    expected = b1 * a_bar * math.log(3600 * t * n0 * p1 / 2e-5)
+    assert res.increment == pytest.approx(expected, rel=1e-13)
+    assert res.y_limit_pos == res.increment and res.y_limit_neg == -res.increment
+    assert res.rate_per_hour == 2e-5
+
+
+def test_small_increments_and_a_rate_near_the_zero_level_rate():
+    """Roots below 1 (a small Ā), and N(0) only twice the rate: the increment is the hand
+    solution, not 0; N(0) at most the rate gives 0."""
+    s = seg(t=1.0, n0=1.0, a_bar=0.01, p1=1.0, b1=2.0)  # N(y) = 3600 exp(-y/0.02)
+    res = design_load_at_rate([s], rate_per_hour=1800.0)
+    assert res.increment == pytest.approx(0.02 * math.log(2.0), rel=1e-13)
+    res = design_load_at_rate([s], rate_per_hour=3.6)
+    assert res.increment == pytest.approx(0.02 * math.log(1000.0), rel=1e-13)
+    assert design_load_at_rate([s], rate_per_hour=3600.0).increment == 0.0
+    assert design_load_at_rate([s], rate_per_hour=7200.0).increment == 0.0
+
+
+@pytest.mark.parametrize("rate", [0.0, -1e-5, math.inf, math.nan])
+def test_rate_must_be_finite_and_positive(rate):
+    with pytest.raises(ValueError, match="rate_per_hour"):
+        design_load_at_rate([seg()], rate_per_hour=rate)
+
+
+def test_a_mission_without_patches_is_never_exceeded():
+    s = seg(p1=0.0, p2=0.0)
+    assert exceedance_rate(0.5, [s]) == 0.0 and type(exceedance_rate(0.5, [s])) is float
+    assert exceedance_rate(np.array([0.0, 1.0]), [s]).tolist() == [0.0, 0.0]
+    assert design_load_at_rate([s]).increment == 0.0
+    assert type(exceedance_rate(0.5, [seg()])) is float
+
+
+def test_time_fractions_whole_and_the_sum_tolerance():
+    """A segment may take the whole mission; fractions may sum to 1 + 1e-9 (rounding of
+    fractions written in a case file), not beyond."""
+    assert design_load_at_rate([seg(t=1.0)]).increment > 0
+    design_load_at_rate([seg(t=1.0), seg("b", t=1e-9)])
+    with pytest.raises(ValueError, match="sum"):
+        design_load_at_rate([seg(t=1.0), seg("b", t=2e-9)])

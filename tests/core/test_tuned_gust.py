@@ -18,6 +18,7 @@ test):
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 
@@ -482,8 +483,32 @@ def test_gust_derivative_overrides_reach_the_response():
     assert lat_t.peak_abs == pytest.approx(lat_w.peak_abs, rel=1e-4)
 
 
+def test_single_plane_results_describe_themselves():
+    """Names, units, the critical index and the record of a single-plane result; gusts and
+    histories below 1 m and below 1 m/s are valid inputs; two histories, each its own."""
+    case = CASES["utility-single"]
+    H, U_ds = np.array([0.5, 3.0, 9.0]), np.array([0.5, 6.0, 9.0])
+    kw = dict(decay_tolerance=1e-3, history_H_m=[0.5, 9.0], history_U_ds_mps=[0.5, 9.0])
+    for plane, quantity, unit in (("longitudinal", "delta_n", "g"), ("lateral", "Y_vt", "N")):
+        r = getattr(case, plane)(H, U_ds, **kw)
+        assert (r.plane, r.quantity, r.unit) == (plane, quantity, unit)
+        assert r.critical_index == int(np.argmax(r.peak_abs)) and type(r.critical_index) is int
+        assert r.critical_H_m == H[r.critical_index]
+        samples = r.record_s / r.time_step_s  # a whole number of samples of the record
+        assert samples == pytest.approx(round(samples), abs=1e-6) and 1000 < samples < 1e7
+        assert r.time_step_s == pytest.approx(2 * 0.5 / case.U / 128, rel=1e-12)
+        assert [h.H_m for h in r.histories] == [0.5, 9.0]
+        for h, j in zip(r.histories, (0, 2), strict=True):  # each holds its own extremes
+            assert h.U_ds_mps == U_ds[j]
+            assert h.response.max() == pytest.approx(r.peak_max[j], rel=1e-3)
+
+
 def test_input_errors():
     case = CASES["paper-sample"]
+    with pytest.raises(ValueError, match="U_ds"):
+        case.longitudinal([10.0], [0.0])
+    with pytest.raises(ValueError, match="history_H_m must be finite and > 0"):
+        case.longitudinal(GRID, U_DS, history_H_m=[-1.0])
     with pytest.raises(ValueError, match="method"):
         case.longitudinal(GRID, U_DS, method="euler")
     with pytest.raises(ValueError, match="H_m"):
@@ -536,3 +561,110 @@ def test_many_conditions_at_once_use_bounded_memory():
             assert getattr(values[0], key)[few] == pytest.approx(
                 getattr(values[1], key)[many], rel=1e-12
             ), key
+
+
+def _tuned_kwargs(case: Case, **kw):
+    return dict(
+        U=case.U, rho=case.rho, c=case.c, b=case.b, q=case.q, S=case.S,
+        CY_beta_vt=case.CYb_vt, CY_r_vt=case.CYr_vt, a_vertical=case.a, a_lateral=0.6,
+        U_ref_mps=U_REF_SL, F_g=0.85,
+    ) | kw  # fmt: skip
+
+
+def test_tuned_gust_response_on_a_given_grid_is_the_two_single_plane_solves():
+    """tuned_gust_response on an explicit grid (unsorted, refine=False) against the two
+    single-plane solves driven by U_ds = U_ref F_g (H/H_ref)^k of 25.341(a)(4) written
+    here, with non-default H_ref and k, the gust derivatives overridden, and a history
+    outside the grid (its U_ds is the law's, not an interpolation on the grid)."""
+    case = CASES["utility-single"]
+    H = np.array([60.0, 12.0, 25.0, 40.0])
+    H_ref, k = 90.0, 0.25
+    gust = dict(Z_w_gust=0.9 * case.lon.Z_w, M_w_gust=1.1 * case.lon.M_w)
+    lat_gust = dict(Y_v_gust=0.8 * case.lat.Y_v, N_v_gust=1.2 * case.lat.N_v)
+    num = dict(samples_per_gust=100, decay_tolerance=1e-5)
+    res = tuned_gust_response(
+        case.lon, case.lat, **_tuned_kwargs(case), H_m=H, H_reference_m=H_ref, H_exponent=k,
+        refine=False, history_H_m=[80.0], **gust, **lat_gust, **num,
+    )  # fmt: skip
+    Hs = np.sort(H)
+
+    def U_ds(h):
+        return U_REF_SL * 0.85 * (np.asarray(h) / H_ref) ** k
+
+    lon = case.longitudinal(Hs, U_ds(Hs), history_H_m=[80.0], history_U_ds_mps=U_ds([80.0]),
+                            **gust, **num)  # fmt: skip
+    lat = case.lateral(Hs, U_ds(Hs), a=0.6, history_H_m=[80.0],
+                       history_U_ds_mps=U_ds([80.0]), **lat_gust, **num)  # fmt: skip
+    assert lon.record_s != case.longitudinal(Hs, U_ds(Hs)).record_s  # the settings matter
+    assert res.U_ref_mps == U_REF_SL and res.F_g == 0.85
+    for got, ref in ((res.longitudinal, lon), (res.lateral, lat)):
+        assert got.method == "fft"
+        assert np.array_equal(got.H_m, Hs)
+        np.testing.assert_allclose(got.U_ds_mps, U_ds(Hs), rtol=1e-15)
+        for field in dataclasses.fields(got):
+            if field.name != "histories":
+                x, y = getattr(got, field.name), getattr(ref, field.name)
+                np.testing.assert_array_equal(x, y, field.name)
+                assert type(x) is type(y), field.name
+        assert len(got.histories) == 1
+        (hg,), (hr,) = got.histories, ref.histories
+        assert hg.H_m == 80.0 and hg.U_ds_mps == pytest.approx(float(U_ds(80.0)), rel=1e-15)
+        np.testing.assert_array_equal(hg.response, hr.response)
+    assert res.delta_n_max == lon.design_value
+    assert res.n_limit_pos == 1.0 + lon.design_value
+    assert res.n_limit_neg == 1.0 - lon.design_value
+    assert res.critical_H_longitudinal_m == lon.critical_H_m
+    assert res.Y_vt_max_N == lat.design_value and res.critical_H_lateral_m == lat.critical_H_m
+
+
+def test_tuned_gust_response_defaults_refine_and_need_both_tail_derivatives():
+    """By default the maximum is refined (9 gradients between its neighbours, twice), with
+    128 samples over the shortest gust; the lateral plane needs both tail derivatives."""
+    case = CASES["utility-single"]
+    H = np.array([9.144, 11.0, 14.0, 25.0, 60.0])  # Δn peaks near 11.8 m (an interior grid point)
+    res = tuned_gust_response(case.lon, None, **_tuned_kwargs(case), H_m=H)
+    plain = tuned_gust_response(case.lon, None, **_tuned_kwargs(case), H_m=H, refine=False)
+    assert plain.longitudinal.H_m.size == 5 and res.lateral is None and res.Y_vt_max_N is None
+    assert res.longitudinal.H_m.size > 5 + 9  # two passes added points
+    assert res.delta_n_max > plain.delta_n_max
+    assert plain.longitudinal.time_step_s == pytest.approx(2 * 9.144 / case.U / 128, rel=1e-12)
+    for missing in (dict(CY_beta_vt=None), dict(CY_r_vt=None)):
+        with pytest.raises(ValueError, match="CY_beta_vt and CY_r_vt"):
+            tuned_gust_response(case.lon, case.lat, **_tuned_kwargs(case, **missing), H_m=H)
+
+
+def test_design_values_of_many_conditions_equal_the_single_condition_search():
+    """tuned_gust_design_values over three conditions (the derivatives, speeds, densities,
+    U_ref, F_g and gust derivatives differ) against tuned_gust_response for each alone,
+    with a non-default H range, H_ref and exponent; the third condition's short period
+    does not decay: NaN there, the others unaffected."""
+    lon = LongitudinalDerivatives(np.array([-1.6, -2.0, -1.7]), np.array([-0.05, -0.08, 0.05]),
+                                  -0.003, np.array([-2.4, -2.4, -1.5]))  # fmt: skip
+    lat = LateralDerivatives(np.array([-0.2, -0.25, -0.2]), 0.01, np.array([-0.4, -0.5, -0.4]))
+    vary = dict(U=np.array([120.0, 150.0, 120.0]), rho=np.array([1.0, 0.8, 1.0]),
+                q=np.array([7200.0, 9000.0, 7200.0]), U_ref_mps=np.array([17.07, 15.0, 17.07]),
+                F_g=np.array([1.0, 0.9, 1.0]), Z_w_gust=np.array([-1.5, -1.9, -1.5]),
+                N_v_gust=np.array([0.012, 0.011, 0.012]))  # fmt: skip
+    fixed = dict(c=1.6, b=11.0, S=16.0, CY_beta_vt=-0.3, CY_r_vt=0.2, a_vertical=0.6,
+                 a_lateral=0.8, H_range_m=(8.0, 90.0), H_reference_m=100.0,
+                 H_exponent=0.2)  # fmt: skip
+    v = tg.tuned_gust_design_values(lon, lat, **vary, **fixed)
+    for i in range(2):
+        one = {key: x[i] for key, x in vary.items()}
+        r = tuned_gust_response(
+            LongitudinalDerivatives(*(np.broadcast_to(x, 3)[i] for x in vars(lon).values())),
+            LateralDerivatives(*(np.broadcast_to(x, 3)[i] for x in vars(lat).values())),
+            **one, **fixed,
+        )  # fmt: skip
+        assert v.delta_n_max[i] == pytest.approx(r.delta_n_max, rel=1e-12)
+        assert v.n_limit_pos[i] == pytest.approx(1 + r.delta_n_max, rel=1e-12)
+        assert v.n_limit_neg[i] == pytest.approx(1 - r.delta_n_max, rel=1e-12)
+        assert v.critical_H_longitudinal_m[i] == pytest.approx(r.critical_H_longitudinal_m,
+                                                               rel=1e-12)  # fmt: skip
+        assert v.Y_vt_max_N[i] == pytest.approx(r.Y_vt_max_N, rel=1e-12)
+        assert v.critical_H_lateral_m[i] == pytest.approx(r.critical_H_lateral_m, rel=1e-12)
+        assert v.gradients_longitudinal[i] == r.longitudinal.H_m.size
+        assert v.gradients_lateral[i] == r.lateral.H_m.size
+        assert 8.0 <= r.critical_H_longitudinal_m <= 90.0
+    assert np.isnan(v.delta_n_max[2]) and np.isnan(v.critical_H_longitudinal_m[2])
+    assert v.Y_vt_max_N[2] == pytest.approx(v.Y_vt_max_N[0], rel=1e-12)  # same lateral plane

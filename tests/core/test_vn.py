@@ -3,6 +3,7 @@ regulation texts: 14 CFR 23.333, 23.335, 23.337, 23.341(c), 23.345 and 25.335, 2
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -170,3 +171,94 @@ def test_gust_envelope_linear_between_speed_points_and_cut_at_CN_max():
     stall = vn.stall_load_factor(V[:1], ws, CN)[0]
     assert up_cut[0] == pytest.approx(min(2.3, stall))
     assert stall < 2.3  # the cut-off is active at 36 m/s
+
+
+@pytest.mark.parametrize("bad", [0.0, -1.0, math.inf, math.nan])
+def test_physical_inputs_must_be_finite_and_positive(bad):
+    """Each checked input in turn (a zero, a negative, an infinite or a NaN value), the
+    others valid; values below 1 are valid (a weight of 0.5 N, K_g = 0.5)."""
+    calls = [
+        lambda x: vn.limit_manoeuvre_load_factors(load_category_rules("normal").manoeuvre, x),
+        lambda x: vn.stall_speed(x, 1.5),
+        lambda x: vn.stall_speed(812.0, x),
+        lambda x: vn.gust_load_factor_increment(50.0, 15.0, x, 4.4, 812.0),
+        lambda x: vn.gust_load_factor_increment(50.0, 15.0, 0.7, x, 812.0),
+        lambda x: vn.gust_load_factor_increment(50.0, 15.0, 0.7, 4.4, x),
+        lambda x: vn.gust_line_intersection(x, 812.0, 15.0, 0.7, 4.4),
+        lambda x: vn.gust_line_intersection(1.5, x, 15.0, 0.7, 4.4),
+    ]
+    for call in calls:
+        with pytest.raises(ValueError, match="must be finite and > 0"):
+            call(bad)
+        call(0.5)
+
+
+def test_design_speed_rule_source_by_speed():
+    rule = vn.DesignSpeedRule(33.0, 28.6, 1.4, 1.35, 1.25,
+                              (("VC", "23.335(a)", "V"), ("VD", "23.335(b)", "C")))  # fmt: skip
+    assert rule.source("VC") == ("23.335(a)", "V")
+    assert rule.source("VD") == ("23.335(b)", "C")
+    assert rule.source("VA") is None
+
+
+def test_speed_minima_by_hand():
+    # 23.335(a)(2): k linear from 20 psf (k = 33) to 100 psf (28.6), kept above 100 psf
+    rule = vn.DesignSpeedRule(33.0, 28.6, 1.4, 1.35, 1.25, ())
+    for ws, k in ((20.0, 33.0), (20.5, 33.0 - 0.5 / 80 * 4.4), (150.0, 28.6)):
+        expected = k * math.sqrt(ws) * KT
+        assert vn.minimum_cruise_speed(rule, ws * PSF) == pytest.approx(expected, rel=1e-13)
+    # 23.335(b): V_D the greater of 1.25 V_C and 1.4 V_C,min; either term alone
+    assert vn.minimum_dive_speed(rule, 60.0, 60.0, 15 * PSF) == pytest.approx(84.0, rel=1e-15)
+    assert vn.minimum_dive_speed(rule, 60.0, None, 15 * PSF) == pytest.approx(75.0, rel=1e-15)
+    only_min = vn.DesignSpeedRule(None, None, 1.4, None, None, ())
+    assert vn.minimum_dive_speed(only_min, 60.0, 50.0, 15 * PSF) == pytest.approx(70.0)
+    none = vn.DesignSpeedRule(None, None, None, None, None, ())
+    assert vn.minimum_dive_speed(none, 60.0, 50.0, 15 * PSF) is None
+    assert vn.minimum_dive_speed(vn.DesignSpeedRule(None, None, None, None, 1.25, ()), 60.0,
+                                 50.0, 15 * PSF) == pytest.approx(75.0)  # fmt: skip
+    # V_A = V_S sqrt(n) (23.335(c)(1)), at most V_C
+    assert vn.minimum_manoeuvring_speed(30.0, 4.0, 100.0) == pytest.approx(60.0, rel=1e-15)
+    assert vn.minimum_manoeuvring_speed(30.0, 4.0, 50.0) == 50.0
+    # V_F: 1.4 V_S and 1.8 V_SF (23.345(b)), either alone, or none
+    flaps = load_category_rules("normal").flaps
+    assert vn.minimum_flap_speed(flaps, 30.0, None) == pytest.approx(42.0, rel=1e-15)
+    only_vsf = dataclasses.replace(flaps, VF_factor_of_VS=None)
+    assert vn.minimum_flap_speed(only_vsf, 30.0, 25.0) == pytest.approx(45.0, rel=1e-15)
+    assert vn.minimum_flap_speed(only_vsf, 30.0, None) is None
+
+
+def test_minimum_gust_speed_at_the_stall_and_gust_line_crossing():
+    """23.335(d)(1): V_B is the crossing when that is the least of the three."""
+    ws, CN, K_g, a = 812.0, 1.5, 0.72, 4.41
+    VS = vn.stall_speed(ws, CN)
+    V_cross = vn.gust_line_intersection(CN, ws, 66 * FT, K_g, a)
+    n_g = 9.0  # VS * 3 is well above the crossing
+    assert V_cross < VS * 3 < 1e3
+    assert vn.minimum_gust_speed(VS, CN, ws, 66 * FT, K_g, a, n_g, 1e3) == V_cross
+
+
+def test_manoeuvre_envelope_at_its_speed_limits():
+    """Exactly at V_S (no C_N,min) the negative boundary is defined; at V_D, and within
+    the 1e-12 tolerance above it, the negative line ends at n_negative_at_VD exactly."""
+    ws, CN, n1, n2, nD, VC, VD = 812.0, 1.5, 3.8, -1.52, -1.0, 72.0, 100.0
+    VS = vn.stall_speed(ws, CN)
+    V = np.array([VS, VD, VD * (1 + 5e-13), VD * (1 + 1e-12)])
+    up, lo = vn.manoeuvre_envelope(V, ws, CN, None, n1, n2, nD, VC, VD)
+    assert lo[0] == n2
+    assert np.all(lo[1:] == nD) and np.all(up[1:] == n1)
+
+
+def test_gust_envelope_speed_points_and_negative_stall_line():
+    ws = 812.0
+    for points in ([(72.0, 2.6), (72.0, 1.8)], [(72.0, 2.6), (60.0, 1.8)], [(0.0, 1.0)]):
+        with pytest.raises(ValueError, match="ascending"):
+            vn.gust_envelope([50.0], points, ws, 1.5, None)
+    with pytest.raises(ValueError, match="at least one"):
+        vn.gust_envelope([50.0], [], ws, 1.5, None)
+    # 0.5 m/s apart is ascending; C_N,min cuts the negative gust line at 36 m/s
+    V = np.array([36.0, 72.25])
+    up, lo = vn.gust_envelope(V, [(72.0, 2.6), (72.5, 1.8)], ws, 10.0, -0.2)
+    neg_stall = RHO0 * 36.0**2 * -0.2 / (2 * ws)  # -0.196, above 1 - 1.3
+    assert lo[0] == pytest.approx(neg_stall, rel=1e-14) and neg_stall > 1 - 1.3
+    assert up[1] == pytest.approx(1 + 2.2, rel=1e-14)  # half way between the speed points
+    assert lo[1] == pytest.approx(RHO0 * 72.25**2 * -0.2 / (2 * ws), rel=1e-14)  # > 1 - 2.2
