@@ -37,6 +37,25 @@ EQUIVALENT = {
 }
 
 
+# Survivors argued equivalent one by one (docs/testing.md, "Surviving mutants"): mutant
+# name -> (a piece of the line mutmut added, the argument). The piece guards against a
+# renumbering: when the function changes, mutmut numbers its mutants anew, a name then
+# names another mutant, and it is no longer counted here until argued again.
+ARGUED: dict[str, tuple[str, str]] = {}
+ARGUMENTS = {
+    "same value": "the changed expression computes the same value for every input the "
+    "program reaches (docs/testing.md names each one's argument)",
+}
+
+
+def argued(name: str, added: list[str]) -> str | None:
+    """The argument of a survivor argued equivalent one by one, or None."""
+    entry = ARGUED.get(name)
+    if entry is None or not any(entry[0] in line for line in added):
+        return None
+    return entry[1]
+
+
 def kind(code: int | None) -> str:
     if code in KILLED:
         return "killed"
@@ -89,13 +108,33 @@ def equivalent_class(removed: list[str], added: list[str]) -> str | None:
     return None
 
 
+def _message_made_none(removed: list[str], added: list[str]) -> bool:
+    """One string with a space (a message) replaced by None, nothing else changed."""
+
+    def tokens(lines: list[str]) -> list[tuple[int, str]] | None:
+        try:
+            text = "\n".join(lines).strip() + "\n"
+            toks = tokenize.generate_tokens(io.StringIO(text).readline)
+            skip = {tokenize.COMMENT, tokenize.NL, tokenize.NEWLINE}
+            return [(t.type, t.string) for t in toks if t.type not in skip and t.string.strip()]
+        except (tokenize.TokenError, IndentationError, SyntaxError):
+            return None
+
+    old, new = tokens(removed), tokens(added)
+    if old is None or new is None or len(old) != len(new):
+        return False
+    diff = [(a, b) for a, b in zip(old, new, strict=True) if a != b]
+    return (len(diff) == 1 and diff[0][0][0] == tokenize.STRING and " " in diff[0][0][1]
+            and diff[0][1][1] == "None")  # fmt: skip
+
+
 # the checks whose first argument is only the name their message gives the value
 NAMING_CHECKS = r"\b(require_non_negative|_require_positive|_check_fraction|_check_positive)\("
 
 
 def message_only(removed: list[str], added: list[str]) -> bool:
-    """Only the text of a message changed: a string with a space, the name a check's
-    message gives its value, or the message None."""
+    """Only the text of a message changed: a string with a space (or that string made
+    None), the name a check's message gives its value, or the message None."""
     old, new = " ".join(removed), " ".join(added)
     if re.search(r"(Error|Warning)\(None\)", new) and not re.search(r"\(None\)", old):
         return True
@@ -104,6 +143,8 @@ def message_only(removed: list[str], added: list[str]) -> bool:
     ) == re.sub(NAMING_CHECKS + r"(None|\"[^\"]*\"), ", "", old):
         return True
     strings = re.findall(r"\"[^\"]*\"", old)
+    if _message_made_none(removed, added):
+        return True
     return (_code_tokens(removed) == _code_tokens(added) is not None
             and any(" " in s for s in strings))  # fmt: skip
 
@@ -140,7 +181,7 @@ def main(argv: list[str]) -> int:
     left: dict[str, list[tuple[str, list[str], list[str]]]] = defaultdict(list)
     for name in survivors:
         removed, added = changed_lines(name)
-        cls = equivalent_class(removed, added)
+        cls = equivalent_class(removed, added) or argued(name, added)
         if cls is None and message_only(removed, added):
             cls = "message text"
         classes[cls or "left"] += 1
@@ -149,13 +190,15 @@ def main(argv: list[str]) -> int:
                                                          added))  # fmt: skip
     killed = total["killed"] + total["timeout"]
     mutants = sum(total.values())
-    equivalent = sum(classes[c] for c in EQUIVALENT)
+    equivalent = sum(classes[c] for c in EQUIVALENT) + sum(classes[c] for c in ARGUMENTS)
     print(
         f"\nkilled {killed} of {mutants} ({killed / mutants:.1%}); survived "
         f"{mutants - killed} ({total['no tests']} of them reached by no selected test)"
     )
     for cls, why in EQUIVALENT.items():
         print(f"  equivalent, {cls}: {classes[cls]} ({why})")
+    for cls, why in ARGUMENTS.items():
+        print(f"  equivalent, argued one by one ({cls}): {classes[cls]} ({why})")
     print(f"  message text only (not equivalent, no number changes): {classes['message text']}")
     print(f"  left: {classes['left']}")
     print(

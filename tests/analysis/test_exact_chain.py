@@ -55,8 +55,22 @@ def R(j: int, ak0, sk0, zeta, top=mp.inf):
     return sk0 / mp.pi * mp.quad(f, pts)
 
 
-def reference():
-    """Independent chain for Table 1 (values as in cases/paper-sample.yaml)."""
+# The response integrals of the chain, R(j, ...) below at 30 digits, kept to 25 digits so
+# that the chain runs in milliseconds (`make mutation` runs it for every mutant of the
+# core); test_stored_chain_integrals_mpmath recomputes them in every full suite run.
+STORED_INTEGRALS = {
+    "long": dict(R0="1.04612354710932137690771", R2="0.159750812099014658416348",
+                 R4="0.1953002564596802049357175", R6="1.084661968880125645774331",
+                 R6_untruncated="7.037632705239211737631351"),
+    "lat": dict(R0="1.626857974968123835277045", R2="0.7488024849015163884913704",
+                R4="0.818444268411092627260278", R6="2.284661375135337776938253",
+                R6_untruncated="22.29203415678680580625521"),
+}  # fmt: skip
+
+
+def reference(stored: bool = True):
+    """Independent chain for Table 1 (values as in cases/paper-sample.yaml); the integrals
+    from STORED_INTEGRALS, or (``stored=False``) by mpmath quadrature."""
     m, Iyy, Izz = mp.mpf(7880), mp.mpf(39600), mp.mpf(69800)
     S, c, b = mp.mpf("31.8"), mp.mpf("2.6"), mp.mpf("13.6")
     U, rho, L, a = mp.mpf(244), mp.mpf("0.675"), mp.mpf(764), mp.mpf("0.8")
@@ -113,8 +127,13 @@ def reference():
     ):
         p = out[plane]
         args = (p["ak0"], p["sk0"], p["zeta"])
-        R0, R2, R4 = (R(j, *args) for j in (0, 2, 4))
-        R6, R6u = R(6, *args, top=mp.mpf(10)), R(6, *args)
+        if stored:
+            kept = STORED_INTEGRALS[plane]
+            R0, R2, R4, R6, R6u = (mp.mpf(kept[k]) for k in ("R0", "R2", "R4", "R6",
+                                                              "R6_untruncated"))  # fmt: skip
+        else:
+            R0, R2, R4 = (R(j, *args) for j in (0, 2, 4))
+            R6, R6u = R(6, *args, top=mp.mpf(10)), R(6, *args)
         K = mp.sqrt(R4 + e * R2)
         p.update(
             R0=R0,
@@ -133,6 +152,15 @@ def reference():
 @pytest.fixture(scope="module")
 def both():
     return analyze(load_case(SAMPLE)), reference()
+
+
+def test_stored_chain_integrals_mpmath():
+    """The stored integrals are the mpmath quadratures of R(j, ...) at the chain's own
+    ak0, sk0 and zeta (slow: left out of `make mutation`)."""
+    computed = reference(stored=False)
+    for plane, kept in STORED_INTEGRALS.items():
+        for key, value in kept.items():
+            assert abs(computed[plane][key] / mp.mpf(value) - 1) < mp.mpf("1e-22"), (plane, key)
 
 
 def close(x, ref, tol):

@@ -13,6 +13,7 @@ from gustreport.core.discrete import (
     VerticalTail,
     derived_gust_velocity,
     discrete_gust,
+    discrete_gust_values,
     equivalent_airspeed,
     gust_alleviation_factor,
     mass_ratio,
@@ -183,3 +184,56 @@ def test_equivalent_airspeed_by_hand_and_its_refusals():
     for speed, density, name in ((-1.0, 1.0, "speed_tas"), (100.0, 0.0, "density")):
         with pytest.raises(ValueError, match=name):
             equivalent_airspeed(speed, density)
+
+
+POSITIVE_INPUTS = {
+    mass_ratio: dict(wing_loading_Pa=1200.0, density=1.0, mean_chord=1.5, lift_slope=5.0),
+    normal_load_factor_increment: dict(
+        K_g=0.7, U_de=15.0, V_e=80.0, lift_slope=5.0, wing_loading=1200.0
+    ),
+    tail_mass_ratio: dict(
+        weight_N=1e4,
+        density=1.0,
+        tail_chord=1.0,
+        tail_lift_slope=3.0,
+        tail_area=1.5,
+        yaw_radius_of_gyration=1.2,
+        tail_arm=4.0,
+    ),
+    tail_load: dict(K_gt=0.7, U_de=15.0, V_e=80.0, tail_lift_slope=3.0, tail_area=1.5),
+    discrete_gust_values: dict(
+        U_de=15.0,
+        mass_kg=1000.0,
+        wing_area=16.0,
+        mean_chord=1.5,
+        CL_alpha=5.0,
+        density=1.0,
+        speed_tas=80.0,
+    ),
+}
+CHECKED = [(f, name) for f, kw in POSITIVE_INPUTS.items() for name in kw if name != "U_de"]
+
+
+@pytest.mark.parametrize(
+    ("function", "name"), CHECKED, ids=[f"{f.__name__}-{n}" for f, n in CHECKED]
+)
+@pytest.mark.parametrize("bad", [0.0, -1.0, math.inf, math.nan])
+def test_each_physical_input_must_be_finite_and_positive(function, name, bad):
+    """Each input in turn (the others valid), as a float and in an array; the message
+    names it and shows the value."""
+    kw = POSITIVE_INPUTS[function]
+    function(**kw)
+    shown = {"CL_alpha": "lift_slope"}.get(name, name)  # checked by mass_ratio under its name
+    with pytest.raises(ValueError, match=f"{shown} must be finite and > 0, got"):
+        function(**(kw | {name: bad}))
+    with pytest.raises(ValueError, match=f"{shown} must be finite and > 0, got"):
+        function(**(kw | {name: np.array([kw[name], bad])}))
+
+
+@pytest.mark.parametrize("function", [normal_load_factor_increment, tail_load])
+def test_gust_velocity_may_be_zero_but_not_negative(function):
+    kw = POSITIVE_INPUTS[function]
+    assert function(**(kw | {"U_de": 0.0})) == 0.0
+    for bad in (-1.0, math.nan, np.array([1.0, -1.0])):
+        with pytest.raises(ValueError, match="U_de"):
+            function(**(kw | {"U_de": bad}))

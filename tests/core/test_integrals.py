@@ -10,11 +10,13 @@ for a different libm or summation order, and still fails when a segment is under
 
 from __future__ import annotations
 
+import math
 import tracemalloc
 
 import mpmath
 import numpy as np
 import pytest
+from scipy import integrate
 
 from gustreport.core.integrals import (
     SPECTRA,
@@ -338,6 +340,42 @@ def test_cumulative_to_infinity_is_the_whole_integral(spectrum, point):
     np.testing.assert_allclose(c[-1], response_integrals(*point, spectrum=spectrum), rtol=1e-11)
     np.testing.assert_array_equal(c[1], c[2])
     assert np.all(np.diff(c, axis=0) >= 0)
+
+
+def _scipy_integrals(a, s, z, bmax, spectrum):
+    """R0..R6 of Eq. (19) by scipy's adaptive quadrature (independent of the code's
+    segments), for a large ak0: the integrand is gone long before beta = 80/ak0."""
+    c = 1.339 * s if spectrum == "von-karman" else s
+
+    def f(b, j):
+        x2 = (c * b) ** 2
+        if spectrum == "von-karman":
+            shape = (1 + 8 / 3 * x2) / (1 + x2) ** (11 / 6)
+        else:
+            shape = (1 + 3 * x2) / (1 + x2) ** 2
+        return (
+            s / math.pi * b**j * math.exp(-a * b) * shape / ((1 - b * b) ** 2 + 4 * z * z * b * b)
+        )
+
+    out = []
+    for j in (0, 2, 4, 6):
+        hi = bmax if j == 6 else 80.0 / a
+        pts = sorted({p for p in (1 / c, 1.0, 1 / a, 10 / a) if p < hi})
+        quad = integrate.quad(f, 0, hi, args=(j,), points=pts, epsabs=0, epsrel=1e-13, limit=400)
+        out.append(quad[0])
+    return np.array(out)
+
+
+@pytest.mark.parametrize("spectrum", SPECTRA)
+@pytest.mark.parametrize(
+    "point", [(5.0, 21.2, 10.0, 10.0), (30.0, 2.0, 2.0, 10.0), (3.0, 0.5, 1.0, 10.0),
+              (40.0, 21.2, 0.97, 10.0)],
+)  # fmt: skip
+def test_heavily_damped_large_attenuation_against_adaptive_quadrature(spectrum, point):
+    """ak0 from 3 to 40 (beyond the stored references): the segments of the heavily damped
+    scheme clipped by the cut-off at 60/ak0; measured agreement 1.5e-12."""
+    got = response_integrals(*point, spectrum=spectrum)
+    np.testing.assert_allclose(got, _scipy_integrals(*point, spectrum), rtol=1e-10, atol=0)
 
 
 # (h) damping beyond the paper: 0 < zeta <= 10 ------------------------------------------

@@ -19,6 +19,7 @@ test):
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 import time
 
@@ -133,20 +134,19 @@ def flat_yaw_constants(d: LateralDerivatives, U: float):
 # --------------------------------------------------------------------------------------
 
 
-@pytest.fixture(scope="module", params=list(CASES))
-def both_methods(request):
-    case = CASES[request.param]
-    out = {}
-    for plane in ("longitudinal", "lateral"):
-        solve = getattr(case, plane)
-        out[plane] = (solve(GRID, U_DS, method="fft"), solve(GRID, U_DS, method="time"))
-    return case, out
+@functools.cache
+def both_methods(name: str, plane: str):
+    """FFT and time integration over the grid (once per case and plane, in the test that
+    needs it: a mutation run that stops at one test does not pay for the others)."""
+    solve = getattr(CASES[name], plane)
+    return solve(GRID, U_DS, method="fft"), solve(GRID, U_DS, method="time")
 
 
+@pytest.mark.parametrize("name", list(CASES))
 @pytest.mark.parametrize("plane", ["longitudinal", "lateral"])
-def test_fft_and_time_integration_agree_over_the_grid(both_methods, plane):
-    case, out = both_methods
-    fft_r, time_r = out[plane]
+def test_fft_and_time_integration_agree_over_the_grid(name, plane):
+    case = CASES[name]
+    fft_r, time_r = both_methods(name, plane)
     assert fft_r.method == "fft" and time_r.method == "time"
     assert fft_r.H_m.size == 40 and np.array_equal(fft_r.H_m, time_r.H_m)
     scale = fft_r.peak_abs
@@ -503,6 +503,19 @@ def test_single_plane_results_describe_themselves():
             assert h.response.max() == pytest.approx(r.peak_max[j], rel=1e-3)
 
 
+def test_design_gust_velocity_by_hand_and_its_refusals():
+    """U_ds = U_ref F_g (H/350 ft)^(1/6), 25.341(a)(4): at H = 0.5 m too."""
+    H = 0.5
+    expected = 17.0 * 0.9 * (H / (350 * FOOT)) ** (1 / 6)
+    assert float(design_gust_velocity(17.0, 0.9, H)) == pytest.approx(expected, rel=1e-15)
+    for bad, name in (((-17.0, 0.9), "U_ref_mps"), ((17.0, 0.0), "F_g"), ((math.inf, 1.0),
+                      "U_ref_mps")):  # fmt: skip
+        with pytest.raises(ValueError, match=name):
+            design_gust_velocity(*bad, 20.0)
+    with pytest.raises(ValueError, match="H_m"):
+        design_gust_velocity(17.0, 0.9, 0.0)
+
+
 def test_input_errors():
     case = CASES["paper-sample"]
     with pytest.raises(ValueError, match="U_ds"):
@@ -627,6 +640,9 @@ def test_tuned_gust_response_defaults_refine_and_need_both_tail_derivatives():
     assert plain.longitudinal.H_m.size == 5 and res.lateral is None and res.Y_vt_max_N is None
     assert res.longitudinal.H_m.size > 5 + 9  # two passes added points
     assert res.delta_n_max > plain.delta_n_max
+    # the refined result keeps the finest step and the longest record of its solves
+    assert res.longitudinal.time_step_s == plain.longitudinal.time_step_s
+    assert res.longitudinal.record_s >= plain.longitudinal.record_s
     assert plain.longitudinal.time_step_s == pytest.approx(2 * 9.144 / case.U / 128, rel=1e-12)
     for missing in (dict(CY_beta_vt=None), dict(CY_r_vt=None)):
         with pytest.raises(ValueError, match="CY_beta_vt and CY_r_vt"):
@@ -644,6 +660,7 @@ def test_design_values_of_many_conditions_equal_the_single_condition_search():
     vary = dict(U=np.array([120.0, 150.0, 120.0]), rho=np.array([1.0, 0.8, 1.0]),
                 q=np.array([7200.0, 9000.0, 7200.0]), U_ref_mps=np.array([17.07, 15.0, 17.07]),
                 F_g=np.array([1.0, 0.9, 1.0]), Z_w_gust=np.array([-1.5, -1.9, -1.5]),
+                M_w_gust=np.array([-0.04, -0.09, 0.05]),
                 N_v_gust=np.array([0.012, 0.011, 0.012]))  # fmt: skip
     fixed = dict(c=1.6, b=11.0, S=16.0, CY_beta_vt=-0.3, CY_r_vt=0.2, a_vertical=0.6,
                  a_lateral=0.8, H_range_m=(8.0, 90.0), H_reference_m=100.0,
@@ -667,4 +684,12 @@ def test_design_values_of_many_conditions_equal_the_single_condition_search():
         assert v.gradients_lateral[i] == r.lateral.H_m.size
         assert 8.0 <= r.critical_H_longitudinal_m <= 90.0
     assert np.isnan(v.delta_n_max[2]) and np.isnan(v.critical_H_longitudinal_m[2])
+    # one condition given by scalars only: arrays of one value
+    one = {key: float(x[1]) for key, x in vary.items()}
+    v1 = tg.tuned_gust_design_values(
+        LongitudinalDerivatives(-2.0, -0.08, -0.003, -2.4), LateralDerivatives(-0.25, 0.01, -0.5),
+        **one, **fixed,
+    )  # fmt: skip
+    assert v1.delta_n_max.shape == (1,)
+    assert v1.delta_n_max[0] == pytest.approx(v.delta_n_max[1], rel=1e-12)
     assert v.Y_vt_max_N[2] == pytest.approx(v.Y_vt_max_N[0], rel=1e-12)  # same lateral plane
