@@ -94,6 +94,17 @@ def test_closed_form_error_within_its_condition_number():
     assert np.all(used[box])
 
 
+def test_condition_number_is_at_least_one():
+    """The condition number is a sum of moduli over the modulus of the sum: >= 1 (to
+    rounding) wherever it is finite, and large where the terms cancel (the coincident
+    poles below)."""
+    pts, _ = load_dryden_references()
+    with np.errstate(all="ignore"):
+        _, cond = closed_form_integrals(*(np.ascontiguousarray(x) for x in pts.T))
+    finite = np.isfinite(cond)
+    assert finite.mean() > 0.8 and np.all(cond[finite] >= 1 - 1e-12)
+
+
 def test_closed_form_and_quadrature_agree():
     pts, _ = load_dryden_references()
     cf, cond = closed_form_integrals(*(np.ascontiguousarray(x) for x in pts.T))
