@@ -18,6 +18,7 @@ import numpy as np
 import pytest
 from scipy import integrate
 
+from gustreport.core import integrals
 from gustreport.core.integrals import (
     SPECTRA,
     ZETA_MAX,
@@ -504,3 +505,21 @@ def test_tiny_sk0_knee_far_out(spectrum, point):
     sk0 = 0.02 the knee (beta ~ 40) lies inside segment 6, which needs shorter panels."""
     ref = mp_reference(*point, spectrum=spectrum)
     np.testing.assert_allclose(response_integrals(*point, spectrum=spectrum), ref, rtol=RTOL)
+
+
+def test_composite_gauss_legendre_rule_integrates_polynomials_exactly():
+    """integrals._rule(npan, n) on [0, 1]: npan panels of n Gauss-Legendre nodes integrate
+    every polynomial of degree < 2n exactly on each panel (here x^k, k < 2n: 1/(k+1)).
+    A size no segment uses, so the rule is built here, not read from the cache that the
+    other tests (and a forked mutation run) have filled."""
+    u, w = integrals._rule(3, 7)
+    assert u.shape == w.shape == (21,) and np.all(np.diff(u) > 0) and 0 < u[0] < u[-1] < 1
+    for k in range(14):
+        assert np.sum(w * u**k) == pytest.approx(1 / (k + 1), rel=1e-14)
+    # each panel holds its 7 nodes: x^k on [1/3, 2/3] from the middle panel's nodes alone
+    mid = slice(7, 14)
+    assert np.all((u[mid] > 1 / 3) & (u[mid] < 2 / 3))
+    assert np.sum(w[mid] * u[mid] ** 5) == pytest.approx(
+        ((2 / 3) ** 6 - (1 / 3) ** 6) / 6, rel=1e-14
+    )
+    assert integrals._rule(3, 7)[0] is u  # cached
