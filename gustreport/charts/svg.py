@@ -9,7 +9,7 @@ import re
 import xml.etree.ElementTree as ET
 from typing import TYPE_CHECKING
 
-from gustreport.charts.marks import SUB_CLOSE, SUB_OPEN, SVG_NAMESPACE
+from gustreport.charts.marks import SUB_CLOSE, SUB_OPEN, standalone_svg
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -148,7 +148,7 @@ def figure_svg(fig: Figure, prefix: str, *, standalone: bool = True) -> str:
     svg = re.sub(r'href="#([^"]+)"', lambda m: f'href="#{mapping.get(m[1], m[1])}"', svg)
     svg = re.sub(r"url\(#([^)]+)\)", lambda m: f"url(#{mapping.get(m[1], m[1])})", svg)
     if standalone:
-        svg = svg.replace("<svg ", f'<svg xmlns="{SVG_NAMESPACE}" ', 1)
+        svg = standalone_svg(svg)
     else:
         svg = svg.replace(
             "<svg ", f'<svg class="chart" role="img" aria-labelledby="{prefix}-cap" ', 1

@@ -18,7 +18,7 @@ import jinja2
 import markupsafe
 from markupsafe import Markup
 
-from gustreport.charts.marks import SVG_NAMESPACE
+from gustreport.charts.marks import standalone_svg
 from gustreport.charts.units import fmt
 from gustreport.errors import CaseError
 
@@ -224,8 +224,7 @@ def svg_image(svg: str, alt: str) -> str:
     image the same SVG is drawn by its SVG renderer alone, which halves the PDF time.
     A standalone SVG document needs its namespace declaration back (a name, not a fetch).
     """
-    doc = svg.replace("<svg ", f'<svg xmlns="{SVG_NAMESPACE}" ', 1)
-    data = base64.b64encode(doc.encode("utf-8")).decode("ascii")
+    data = base64.b64encode(standalone_svg(svg).encode("utf-8")).decode("ascii")
     return (
         f'<img class="chart" alt="{markupsafe.escape(alt)}" src="data:image/svg+xml;base64,{data}">'
     )

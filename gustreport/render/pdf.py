@@ -25,7 +25,7 @@ from urllib.parse import unquote, urlsplit
 from xml.sax.saxutils import escape
 
 from gustreport.case import Case
-from gustreport.charts.marks import SVG_NAMESPACE
+from gustreport.charts.marks import standalone_svg
 from gustreport.errors import CaseError
 from gustreport.render import svg_text
 from gustreport.render.document import CHART_URL, templates_folder
@@ -244,8 +244,7 @@ class _ChartImage:
 
             from weasyprint.images import SVGImage
 
-            document = self._draw().replace("<svg ", f'<svg xmlns="{SVG_NAMESPACE}" ', 1)
-            tree = ElementTree.fromstring(document.encode("utf-8"))
+            tree = ElementTree.fromstring(standalone_svg(self._draw()).encode("utf-8"))
             self._image = SVGImage(tree, self._url, self._fetcher, self._context)
         return self._image
 
