@@ -621,7 +621,8 @@ def _report_files(
     drawings: Drawings,
 ) -> dict[str, bytes]:
     context = report_context(case, results, verification, when, drawings)
-    (html_for_pdf,) = _pages(context, (True,))
+    template = environment().get_template("report.html.j2")  # loaded once for both pages
+    html_for_pdf = template.render(**context, for_pdf=True)
     data = [(results_yaml(results).encode("utf-8"), RESULTS_FILE,
              f"Results of case {case.id} (gustreport/results/v1)", YAML_MIME)]  # fmt: skip
     if context["envelope"] is not None:
@@ -636,5 +637,5 @@ def _report_files(
         revision=document_revision(case),
         charts={name: f["draw"] for name, f in context["figures"].items() if f["draw"]},
     )
-    (html,) = _pages(context, (False,))
+    html = template.render(**context, for_pdf=False)  # the charts inline, all drawn by now
     return {REPORT_HTML: html.encode("utf-8"), REPORT_PDF: pdf}
