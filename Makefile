@@ -31,7 +31,7 @@ lint: $(VENV)/.installed-test
 	$(VENV)/bin/ruff format --check .
 
 # Mutation testing (docs/testing.md): mutmut over gustreport/core, then every number of
-# the regulation tables, at low priority; not part of CI. The last run took well over an
+# the regulation tables, at low priority; not part of CI. The last run took about half an
 # hour on a 2-core machine shared with other work (docs/testing.md, "Last run"); mutmut
 # keeps its results, so an interrupted run resumes where it stopped.
 $(VENV)/.installed-mutation: $(VENV)/.installed-test

@@ -19,6 +19,7 @@ import json
 import re
 import sys
 import tokenize
+import tomllib
 from collections import Counter, defaultdict
 from pathlib import Path
 
@@ -37,335 +38,6 @@ EQUIVALENT = {
 }
 
 
-# Survivors argued equivalent one by one (docs/testing.md, "Surviving mutants"): mutant
-# name -> (a piece of the line mutmut added, the argument). The piece guards against a
-# renumbering: when the function changes, mutmut numbers its mutants anew, a name then
-# names another mutant, and it is no longer counted here until argued again.
-ARGUED: dict[str, tuple[str, str]] = {
-    "gustreport.core.design.x__interpolate_array__mutmut_16": (
-        "j = np.searchsorted(alt, h, )",
-        "numpy default",
-    ),
-    "gustreport.core.design.x__interpolate_array__mutmut_21": (
-        "lo = np.clip(j - 1, None, len(alt) - 1)",
-        "discarded value",
-    ),
-    "gustreport.core.design.x__interpolate_array__mutmut_22": (
-        "lo = np.clip(j - 1, 0, None)",
-        "discarded value",
-    ),
-    "gustreport.core.design.x__interpolate_array__mutmut_29": (
-        "lo = np.clip(j - 1, 0, len(alt) + 1)",
-        "discarded value",
-    ),
-    "gustreport.core.design.x__interpolate_array__mutmut_30": (
-        "lo = np.clip(j - 1, 0, len(alt) - 2)",
-        "discarded value",
-    ),
-    "gustreport.core.design.x__interpolate_array__mutmut_33": (
-        "hi = np.clip(j, None, len(alt) - 1)",
-        "discarded value",
-    ),
-    "gustreport.core.design.x__interpolate_array__mutmut_38": (
-        "hi = np.clip(j, 1, len(alt) - 1)",
-        "discarded value",
-    ),
-    "gustreport.core.design.x_flight_profile_factor__mutmut_73": (
-        "return 1.0 if h > Z_mo else F_g",
-        "branches agree",
-    ),
-    "gustreport.core.design.x_flight_profile_factor__mutmut_80": (
-        "return np.where(h > Z_mo, 1.0, F_g)",
-        "branches agree",
-    ),
-    "gustreport.core.discrete.x_derived_gust_velocity_array__mutmut_29": (
-        "U_de = np.where(h < h_low, low, linear_between(low, high, fracti",
-        "branches agree",
-    ),
-    "gustreport.core.discrete.x__first__mutmut_1": (
-        "return value if (np.ndim(value) == 0) and False else float(np.as",
-        "message text",
-    ),
-    "gustreport.core.vn.x_manoeuvre_envelope__mutmut_19": (
-        "fraction = np.clip((V - VC) / (VD - VC), None, 1.0)",
-        "discarded value",
-    ),
-    "gustreport.core.vn.x_manoeuvre_envelope__mutmut_30": (
-        "None, n_negative, n_negative + fraction * (n_negative_at_VD - n_",
-        "branches agree",
-    ),
-    "gustreport.core.vn.x_manoeuvre_envelope__mutmut_36": (
-        "V < VC, n_negative, n_negative + fraction * (n_negative_at_VD - ",
-        "branches agree",
-    ),
-    "gustreport.core.vn.x__factor_by_wing_loading__mutmut_5": (
-        "if k_at_100psf is None or ws < 20.0:",
-        "branches agree",
-    ),
-    "gustreport.core.mission.x_design_load_at_rate__mutmut_23": (
-        "if log_amp.size == 0 or excess(0.0) < 0.0:",
-        "branches agree",
-    ),
-    "gustreport.core.mission.x_design_load_at_rate__mutmut_35": (
-        "while excess(upper) >= 0.0:",
-        "root search",
-    ),
-    "gustreport.core.mission.x_design_load_at_rate__mutmut_38": (
-        "upper = upper * (1 + 1e-6) - 1e-300",
-        "root search",
-    ),
-    "gustreport.core.mission.x_design_load_at_rate__mutmut_41": (
-        "upper = upper * (2 + 1e-6) + 1e-300",
-        "root search",
-    ),
-    "gustreport.core.mission.x_design_load_at_rate__mutmut_42": (
-        "upper = upper * (1 + 1.000001) + 1e-300",
-        "root search",
-    ),
-    "gustreport.core.mission.x_design_load_at_rate__mutmut_43": (
-        "upper = upper * (1 + 1e-6) + 1.0",
-        "root search",
-    ),
-    "gustreport.core.mission.x_design_load_at_rate__mutmut_54": (
-        "increment = brentq(excess, 0.0, upper, rtol=1e-14, maxiter=200)",
-        "root search",
-    ),
-    "gustreport.core.mission.x_design_load_at_rate__mutmut_55": (
-        "increment = brentq(excess, 0.0, upper, xtol=1e-14 * upper, maxit",
-        "root search",
-    ),
-    "gustreport.core.mission.x_design_load_at_rate__mutmut_56": (
-        "increment = brentq(excess, 0.0, upper, xtol=1e-14 * upper, rtol=",
-        "root search",
-    ),
-    "gustreport.core.mission.x_design_load_at_rate__mutmut_58": (
-        "increment = brentq(excess, 0.0, upper, xtol=1e-14 / upper, rtol=",
-        "root search",
-    ),
-    "gustreport.core.mission.x_design_load_at_rate__mutmut_61": (
-        "increment = brentq(excess, 0.0, upper, xtol=1e-14 * upper, rtol=",
-        "root search",
-    ),
-    "gustreport.core.integrals.x__tail_power__mutmut_4": (
-        "live = (x1 > x0) | np.isfinite(x0)",
-        "empty work",
-    ),
-    "gustreport.core.integrals.x__tail_power__mutmut_5": (
-        "live = (x1 >= x0) & np.isfinite(x0)",
-        "empty work",
-    ),
-    "gustreport.core.integrals.x__tail_power__mutmut_41": (
-        "g1 = np.where(np.isinf(y1), 0.0, _upper_gamma(s, np.where(None, ",
-        "discarded value",
-    ),
-    "gustreport.core.integrals.x__tail_power__mutmut_48": (
-        "g1 = np.where(np.isinf(y1), 0.0, _upper_gamma(s, np.where(np.isi",
-        "discarded value",
-    ),
-    "gustreport.core.integrals.x__tail_power__mutmut_71": (
-        "res[zero] = (np.where(None, 0.0, x1z**s) - x0z**s) / s",
-        "discarded value",
-    ),
-    "gustreport.core.integrals.x__between__mutmut_1": (
-        'def _between(a, sk0, zeta, x0, x1, spec: _Spectrum = _SPECTRA["v',
-        "unread",
-    ),
-    "gustreport.core.integrals.x__between__mutmut_47": ("if np.all(None):", "empty work"),
-    "gustreport.core.integrals.x__between__mutmut_48": ("if np.all(e1 < e0):", "empty work"),
-    "gustreport.core.integrals.x_cumulative_response_integrals__mutmut_42": (
-        "_validate(a, s, z, np.ones(2))",
-        "discarded value",
-    ),
-    "gustreport.core.integrals.x_cumulative_response_integrals__mutmut_60": (
-        "if bet.size >= 1 and np.any(np.diff(bet) < 0):",
-        "branches agree",
-    ),
-    "gustreport.core.integrals.x_cumulative_response_integrals__mutmut_90": (
-        "x0 = np.concatenate([[0.0], bet[:-1]]) if (n) or True else bet",
-        "empty work",
-    ),
-    "gustreport.core.integrals.x_cumulative_response_integrals__mutmut_103": (
-        "step = max(2, _CHUNK_ELEMENTS // 400)",
-        "independent points",
-    ),
-    "gustreport.core.integrals.x_cumulative_response_integrals__mutmut_105": (
-        "step = max(1, _CHUNK_ELEMENTS // 401)",
-        "independent points",
-    ),
-    "gustreport.core.integrals.x_cumulative_response_integrals__mutmut_111": (
-        "for i in range(0, n, ):",
-        "independent points",
-    ),
-    "gustreport.core.integrals.x_cumulative_response_integrals__mutmut_114": (
-        "sl = slice(None, min(n, i + step))",
-        "independent points",
-    ),
-    "gustreport.core.integrals.x_cumulative_response_integrals__mutmut_115": (
-        "sl = slice(i, None)",
-        "independent points",
-    ),
-    "gustreport.core.integrals.x_cumulative_response_integrals__mutmut_116": (
-        "sl = slice(min(n, i + step))",
-        "independent points",
-    ),
-    "gustreport.core.integrals.x__segments_damped__mutmut_26": (
-        "inv_a = np.where(a > 0, 1.0 / np.where(a >= 0, a, 1.0), np.inf)",
-        "discarded value",
-    ),
-    "gustreport.core.integrals.x__segments_damped__mutmut_28": (
-        "inv_a = np.where(a > 0, 1.0 / np.where(a > 0, a, 2.0), np.inf)",
-        "discarded value",
-    ),
-    "gustreport.core.integrals.x__segments_damped__mutmut_48": (
-        "d1 = np.clip(_D_FEATURE_SPAN * np.maximum(kappa, p_hi), None, b7",
-        "discarded value",
-    ),
-    "gustreport.core.integrals.x__segments_damped__mutmut_72": (
-        "segs = [(k, lo, hi, *rule, False) for (k, lo, hi), rule in zip(b",
-        "equal lengths",
-    ),
-    "gustreport.core.integrals.x__segments_damped__mutmut_75": (
-        "segs = [(k, lo, hi, *rule, False) for (k, lo, hi), rule in zip(b",
-        "equal lengths",
-    ),
-    "gustreport.core.integrals.x__segments_damped__mutmut_76": (
-        "segs = [(k, lo, hi, *rule, False) for (k, lo, hi), rule in zip(b",
-        "equal lengths",
-    ),
-    "gustreport.core.dryden.x_e1_scaled__mutmut_3": ("w = np.asarray(w, dtype=None)", "input type"),
-    "gustreport.core.dryden.x_e1_scaled__mutmut_5": ("w = np.asarray(w, )", "input type"),
-    "gustreport.core.dryden.x_e1_scaled__mutmut_27": ("t = np.zeros_like(None)", "same value"),
-    "gustreport.core.dryden.x__poles__mutmut_2": ("under = zeta <= 1.0", "branches agree"),
-    "gustreport.core.dryden.x_closed_form_integrals__mutmut_76": (
-        "kb = kinf if (np.all(np.isinf(b6))) and False else _pole_integra",
-        "same value",
-    ),
-    "gustreport.core.dryden.x_closed_form_integrals__mutmut_78": (
-        "kb = kinf if np.all(None) else _pole_integrals(a, q, under, ua, ",
-        "same value",
-    ),
-    "gustreport.core.dryden.x_closed_form_integrals__mutmut_129": (
-        "b2 = -2.0 / (-1.0) ** m * q2 ** (m + 2) / (qa * qb)",
-        "same value",
-    ),
-    "gustreport.core.dryden.x__pole_integrals__mutmut_25": ("mk = np.zeros((5, n))", "unread"),
-    "gustreport.core.dryden.x__pole_integrals__mutmut_44": (
-        "bq = np.where(fin, big_b / (np.where(fin, big_b, 2.0) ** 2 + q2)",
-        "discarded value",
-    ),
-    "gustreport.core.dryden.x__pole_integrals__mutmut_48": ("i = None", "same value"),
-    "gustreport.core.dryden.x__pole_integrals__mutmut_71": (
-        "bf = np.where(fi, bi, 1.0)",
-        "discarded value",
-    ),
-    "gustreport.core.dryden.x__pole_integrals__mutmut_163": (
-        "ebq = np.where(fi, np.exp(-ai * np.where(fi, bi, 1.0)) * bq[i], ",
-        "discarded value",
-    ),
-    "gustreport.core.dryden.x__pole_integrals__mutmut_191": (
-        "e0[i] = np.where(fi, -np.expm1(-ai * np.where(fi, bi, 1.0)), 1.0",
-        "discarded value",
-    ),
-    "gustreport.core.dryden.x__pole_integrals__mutmut_224": ("if not np.all(None):", "empty work"),
-    "gustreport.core.dryden.x__pole_integrals__mutmut_244": (
-        "bf = np.where(fi, bi, 2.0)",
-        "discarded value",
-    ),
-    "gustreport.core.tuned_gust.x__merge__mutmut_27": (
-        'order = np.argsort(cat["H"], axis=1, kind=None)',
-        "same value",
-    ),
-    "gustreport.core.tuned_gust.x__merge__mutmut_29": (
-        'order = np.argsort(cat["H"], kind="stable")',
-        "numpy default",
-    ),
-    "gustreport.core.tuned_gust.x__merge__mutmut_30": (
-        'order = np.argsort(cat["H"], axis=1, )',
-        "same value",
-    ),
-    "gustreport.core.tuned_gust.x__merge__mutmut_35": (
-        'order = np.argsort(cat["H"], axis=1, kind="STABLE")',
-        "same value",
-    ),
-    "gustreport.core.tuned_gust.x__merge__mutmut_36": ("width = None", "same value"),
-    "gustreport.core.tuned_gust.x__merge__mutmut_38": (
-        'width = int(np.isfinite(cat["H"]).sum(axis=None).max())',
-        "same value",
-    ),
-    "gustreport.core.tuned_gust.x__merge__mutmut_49": (
-        "cat = {name: np.take_along_axis(v, order, )[:, :width] for name,",
-        "numpy default",
-    ),
-    "gustreport.core.tuned_gust.x__plane_response__mutmut_107": (
-        "keep = np.zeros(all_H.shape, dtype=None)",
-        "mask type",
-    ),
-    "gustreport.core.tuned_gust.x__plane_response__mutmut_109": (
-        "keep = np.zeros(all_H.shape, )",
-        "mask type",
-    ),
-    "gustreport.core.tuned_gust.x__plane_response__mutmut_149": (
-        "first = slice(None, H.size)",
-        "numpy default",
-    ),
-    "gustreport.core.tuned_gust.x__plane_response__mutmut_151": (
-        "first = slice(H.size)",
-        "numpy default",
-    ),
-    "gustreport.core.tuned_gust.x__plane_response__mutmut_179": (
-        "for j, (Hh, Ud) in enumerate(zip(hist_H, hist_Uds, strict=None))",
-        "equal lengths",
-    ),
-    "gustreport.core.tuned_gust.x__plane_response__mutmut_182": (
-        "for j, (Hh, Ud) in enumerate(zip(hist_H, hist_Uds, ))",
-        "equal lengths",
-    ),
-    "gustreport.core.tuned_gust.x__plane_response__mutmut_183": (
-        "for j, (Hh, Ud) in enumerate(zip(hist_H, hist_Uds, strict=False)",
-        "equal lengths",
-    ),
-    "gustreport.core.tuned_gust.xǁ_PlaneModelǁtake__mutmut_3": (
-        "self.plane, None, self.unit, self.U[idx], self.rho[idx], self.c,",
-        "unread",
-    ),
-    "gustreport.core.tuned_gust.xǁ_PlaneModelǁtake__mutmut_4": (
-        "self.plane, self.quantity, None, self.U[idx], self.rho[idx], sel",
-        "unread",
-    ),
-    "gustreport.core.tuned_gust.xǁ_PlaneModelǁtake__mutmut_10": ("None,", "unread"),
-    "gustreport.core.tuned_gust.xǁ_PlaneModelǁtake__mutmut_12": (
-        "self.sigma[idx], None, self.fastest[idx], self.tuned_H_m[idx],",
-        "unread",
-    ),
-    "gustreport.core.tuned_gust.xǁ_PlaneModelǁtake__mutmut_14": (
-        "self.sigma[idx], self.slowest_pole[idx], self.fastest[idx], None",
-        "unread",
-    ),
-    "gustreport.core.tuned_gust.xǁ_PlaneModelǁtake__mutmut_31": (
-        "StateSpace(None, s.B[idx], s.C[idx], s.D[idx]),",
-        "unread",
-    ),
-    "gustreport.core.tuned_gust.xǁ_PlaneModelǁtake__mutmut_32": (
-        "StateSpace(s.A[idx], None, s.C[idx], s.D[idx]),",
-        "unread",
-    ),
-    "gustreport.core.tuned_gust.xǁ_PlaneModelǁtake__mutmut_33": (
-        "StateSpace(s.A[idx], s.B[idx], None, s.D[idx]),",
-        "unread",
-    ),
-    "gustreport.core.tuned_gust.xǁ_PlaneModelǁtake__mutmut_34": (
-        "StateSpace(s.A[idx], s.B[idx], s.C[idx], None),",
-        "unread",
-    ),
-    "gustreport.core.tuned_gust.x_tuned_gust_response__mutmut_98": (
-        "hist = () if (histories) and False else history_H_m",
-        "unread",
-    ),
-    "gustreport.core.tuned_gust.x_tuned_gust_response__mutmut_117": (
-        "model, row, U_ds(row), method, hist, U_ds(hist) if (len(hist)) o",
-        "unread",
-    ),
-}
 ARGUMENTS = {
     "numpy default": "the argument given is numpy's default, or the same slice or axis",
     "discarded value": "a value that an enclosing np.where or np.clip replaces, or a clip "
@@ -381,6 +53,31 @@ ARGUMENTS = {
     "input type": "the inputs already have the dtype asked for (complex)",
     "same value": "the same value by an argument of its own (docs/testing.md, the table)",
 }
+
+# Survivors argued equivalent one by one (docs/testing.md, "Surviving mutants"), one file
+# per core module: scripts/argued_mutants/<module>.toml. Each mutant's entry gives a piece
+# of the line mutmut added, which guards against a renumbering (when the function changes,
+# mutmut numbers its mutants anew, a name then names another mutant, and it is no longer
+# counted here until argued again), and its argument; a file may add arguments of its own
+# in [arguments]. An entry may also be argued "message text" (only a message changes).
+ARGUED_FOLDER = ROOT / "scripts" / "argued_mutants"
+
+
+def load_argued(folder: Path = ARGUED_FOLDER) -> dict[str, tuple[str, str]]:
+    """Mutant name -> (a piece of its added line, its argument), from every module's file;
+    the arguments a file adds are added to ARGUMENTS."""
+    argued: dict[str, tuple[str, str]] = {}
+    for path in sorted(folder.glob("*.toml")):
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+        ARGUMENTS.update(data.get("arguments", {}))
+        for key, entry in data.get("mutants", {}).items():
+            if entry["argument"] not in {*ARGUMENTS, "message text"}:
+                raise SystemExit(f"{path}: {key}: unknown argument {entry['argument']!r}")
+            argued[f"gustreport.core.{path.stem}.{key}"] = (entry["added"], entry["argument"])
+    return argued
+
+
+ARGUED = load_argued()
 
 
 def argued(name: str, added: list[str]) -> str | None:
