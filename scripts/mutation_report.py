@@ -54,12 +54,13 @@ ARGUMENTS = {
     "same value": "the same value by an argument of its own (docs/testing.md, the table)",
 }
 
-# Survivors argued equivalent one by one (docs/testing.md, "Surviving mutants"), one file
-# per core module: scripts/argued_mutants/<module>.toml. Each mutant's entry gives a piece
-# of the line mutmut added, which guards against a renumbering (when the function changes,
-# mutmut numbers its mutants anew, a name then names another mutant, and it is no longer
-# counted here until argued again), and its argument; a file may add arguments of its own
-# in [arguments]. An entry may also be argued "message text" (only a message changes).
+# Survivors argued equivalent one by one (docs/testing.md, "Surviving mutants"), in files
+# per core module: scripts/argued_mutants/<module>.toml or <module>.<part>.toml. Each
+# mutant's entry gives a piece of the line mutmut added, which guards against a
+# renumbering (when the function changes, mutmut numbers its mutants anew, a name then
+# names another mutant, and it is no longer counted here until argued again), and its
+# argument; a file may add arguments of its own in [arguments]. An entry may also be
+# argued "message text" (only a message changes).
 ARGUED_FOLDER = ROOT / "scripts" / "argued_mutants"
 
 
@@ -73,7 +74,8 @@ def load_argued(folder: Path = ARGUED_FOLDER) -> dict[str, tuple[str, str]]:
         for key, entry in data.get("mutants", {}).items():
             if entry["argument"] not in {*ARGUMENTS, "message text"}:
                 raise SystemExit(f"{path}: {key}: unknown argument {entry['argument']!r}")
-            argued[f"gustreport.core.{path.stem}.{key}"] = (entry["added"], entry["argument"])
+            module = path.name.split(".")[0]
+            argued[f"gustreport.core.{module}.{key}"] = (entry["added"], entry["argument"])
     return argued
 
 
