@@ -24,6 +24,7 @@ from matplotlib.lines import Line2D
 from gustreport.analysis import curves
 from gustreport.analysis.results import Results
 from gustreport.charts.integrals import INTEGRAL_NAMES, r6_note
+from gustreport.charts.sizes import FIGURE_HEIGHT_IN
 from gustreport.charts.style import (
     H_N,
     H_Y,
@@ -63,7 +64,9 @@ def spectra_figure(results: Results, units: Presentation = SI) -> Figure:
     omega, bmax, knee = c.omega, c.beta_max, c.knee_rad_s
     gust, force = units.unit("gust_velocity"), units.unit("force")
 
-    fig, axes = figure(4.7, 3, 1, sharex=True, left=0.72, right=1.75, hgap=0.28)
+    fig, axes = figure(
+        FIGURE_HEIGHT_IN["spectra"], 3, 1, sharex=True, left=0.72, right=1.75, hgap=0.28
+    )
     a0, a1, a2 = axes[:, 0]
     a0.loglog(omega, c.phi_g, color=OKABE_ITO[6], label=f"{PHI_G}, {SPECTRUM_TITLES[c.spectrum]}")
     knee_text = "U/(1.339 L)" if c.spectrum == "von-karman" else "U/L"
@@ -107,7 +110,9 @@ def frequency_response_figure(results: Results, units: Presentation = SI) -> Fig
     c = curves.frequency_response_curves(results)
     beta, bmax = c.beta, c.beta_max
     force, gust = units.unit("force"), units.unit("gust_velocity")
-    fig, axes = figure(3.0, 1, 2, left=0.72, wgap=0.85, bottom=0.85)
+    fig, axes = figure(
+        FIGURE_HEIGHT_IN["frequency_response"], 1, 2, left=0.72, wgap=0.85, bottom=0.85
+    )
     panels = (
         (axes[0, 0], "longitudinal", OKABE_ITO[0], H_N, "Eq. (12)", f"g²/({gust})²",
          "load_factor_gain_squared"),
@@ -151,7 +156,16 @@ def cumulative_figure(results: Results, units: Presentation = SI) -> Figure:
     shows which frequency band carries the response and what the truncation keeps.
     """
     planes = curves.cumulative_curves(results)
-    fig, axes = figure(3.0, 1, 2, sharey=True, left=0.55, wgap=0.25, top=0.4, bottom=0.78)
+    fig, axes = figure(
+        FIGURE_HEIGHT_IN["cumulative"],
+        1,
+        2,
+        sharey=True,
+        left=0.55,
+        wgap=0.25,
+        top=0.4,
+        bottom=0.78,
+    )
     for ax, plane, title in (
         (axes[0, 0], "longitudinal", "normal load factor"),
         (axes[0, 1], "lateral", "vertical-tail side load"),
@@ -187,7 +201,7 @@ def n0_beta_max_figure(results: Results, units: Presentation = SI) -> Figure:
     """N0 of both planes against the R_6 truncation β_max (R_2, R_4 to infinity)."""
     c = curves.n0_curves(results)
     bmax, limits = c.beta_max, c.beta_max_grid
-    fig, axes = figure(2.5, left=0.5, right=1.95, top=0.26)
+    fig, axes = figure(FIGURE_HEIGHT_IN["n0_beta_max"], left=0.5, right=1.95, top=0.26)
     ax = axes[0, 0]
     for plane, color, ls, symbol in (
         ("longitudinal", OKABE_ITO[0], "-", N0_N),
@@ -232,7 +246,16 @@ def operating_point_figure(results: Results, units: Presentation = SI) -> Figure
     black, and the operating points (circle, square); their values are in the titles.
     """
     bmax = results.model.beta_max if results.model is not None else None
-    fig, axes = figure(3.3, 1, 3, sharex=True, left=0.5, wgap=0.5, bottom=1.25, top=0.42)
+    fig, axes = figure(
+        FIGURE_HEIGHT_IN["operating_point"],
+        1,
+        3,
+        sharex=True,
+        left=0.5,
+        wgap=0.5,
+        bottom=1.25,
+        top=0.42,
+    )
     points = curves.operating_points(results, points=OPERATING_POINT_SK0)
     for col in range(3):
         ax = axes[0, col]
@@ -289,7 +312,7 @@ def design_values_figure(results: Results, units: Presentation = SI) -> Figure:
     if mission is not None:
         bars.append(("mission\nanalysis", mission.delta_n, mission.Y_vt_N))
     force = units.unit("force")
-    fig, axes = figure(2.4, 1, 2, left=0.62, wgap=0.85, bottom=0.5)
+    fig, axes = figure(FIGURE_HEIGHT_IN["design_values"], 1, 2, left=0.62, wgap=0.85, bottom=0.5)
     for ax, title, ylabel, kind, index in (
         (axes[0, 0], "incremental normal load factor", "Δn [g]", None, 1),
         (axes[0, 1], "vertical-tail side load", f"{Y_VT} [{force}]", "force", 2),

@@ -21,6 +21,7 @@ from matplotlib.legend import Legend
 from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter, NullLocator
 
 from gustreport.charts.marks import SUB_CLOSE, SUB_OPEN
+from gustreport.charts.sizes import FIG_WIDTH_IN
 
 OKABE_ITO = (
     "#0072B2",  # blue
@@ -49,8 +50,6 @@ PHI_G, PHI_N, PHI_Y = "Φ" + sub("g"), "Φₙ", "Φ" + sub("YVT")
 H_N, H_Y = "|Hₙ|²", "|H" + sub("YVT") + "|²"
 N0_N, N0_VT = "N₀ₙ", "N" + sub("0VT")
 K_G, K_GT = "K" + sub("g"), "K" + sub("gt")
-
-FIG_WIDTH_IN = 6.7
 
 
 @functools.cache

@@ -10,6 +10,7 @@ from __future__ import annotations
 from matplotlib.figure import Figure
 
 from gustreport.analysis.results import TunedGustResults
+from gustreport.charts.sizes import FIGURE_HEIGHT_IN
 from gustreport.charts.style import LINESTYLES, OKABE_ITO, figure, styled
 from gustreport.charts.units import SI, Presentation
 
@@ -18,7 +19,9 @@ from gustreport.charts.units import SI, Presentation
 def gradient_figure(t: TunedGustResults, units: Presentation = SI) -> Figure:
     """U_ds(H) (25.341(a)(4)) and the peak |Δn| and |Y_VT| per gust gradient H, in the
     report's ``units``."""
-    fig, axes = figure(2.6, 1, 3, left=0.55, wgap=0.62, bottom=0.48, top=0.3)
+    fig, axes = figure(
+        FIGURE_HEIGHT_IN["tuned_gradient"], 1, 3, left=0.55, wgap=0.62, bottom=0.48, top=0.3
+    )
     a0, a1, a2 = axes[0]
     lon, lat = t.longitudinal, t.lateral
     to_length, length = units.factor("length"), units.unit("length")
@@ -58,7 +61,9 @@ def gradient_figure(t: TunedGustResults, units: Presentation = SI) -> Figure:
 def history_figure(t: TunedGustResults, units: Presentation = SI) -> Figure:
     """Δn(t) and Y_VT(t) for the positive gust at the critical H and two others (the
     negative gust gives the mirror image), in the report's ``units``."""
-    fig, axes = figure(2.7, 1, 2, left=0.58, wgap=0.75, bottom=0.48, top=0.3)
+    fig, axes = figure(
+        FIGURE_HEIGHT_IN["tuned_history"], 1, 2, left=0.58, wgap=0.75, bottom=0.48, top=0.3
+    )
     length = units.unit("length")
     for ax, plane, title, unit, scale in (
         (axes[0, 0], "longitudinal", "Δn(t), vertical gust", "g", 1.0),

@@ -11,6 +11,7 @@ import math
 from matplotlib.figure import Figure
 
 from gustreport.analysis.results import FlightEnvelopeResults
+from gustreport.charts.sizes import FIGURE_HEIGHT_IN
 from gustreport.charts.style import OKABE_ITO, U_SIGMA, figure, styled
 from gustreport.charts.units import SI, Presentation
 
@@ -24,7 +25,7 @@ def vn_figure(fe: FlightEnvelopeResults, units: Presentation = SI) -> Figure:
     c = fe.curves
     if c is None:
         raise ValueError("these results carry no V-n curves (read from a file?): analyze the case")
-    fig, axes = figure(4.2, left=0.6, bottom=0.5, top=0.3, right=0.15)
+    fig, axes = figure(FIGURE_HEIGHT_IN["vn_diagram"], left=0.6, bottom=0.5, top=0.3, right=0.15)
     ax = axes[0, 0]
     V = [v * to_speed for v in c.V_mps]
     ax.plot(V, c.manoeuvre_upper, color=OKABE_ITO[0], lw=1.5, label="manoeuvre envelope")

@@ -64,14 +64,20 @@ def cmd_run(args: argparse.Namespace) -> int:
     # collecting them would only free memory the operating system takes back; and its
     # report's charts are drawn on a second core (a batch already uses one per case).
     ends_process = getattr(args, "ends_process", False)
-    if ends_process:
-        from gustreport.render import beside
+    if not ends_process:
+        with paused_collection():
+            return _run(args)
+    from gustreport.render import beside
 
-        beside.allow()
-    with paused_collection():
-        status = _run(args)
-        if ends_process:
+    beside.allow()
+    if not args.no_pdf:
+        beside.start()  # matplotlib imported beside, while this process reads the case
+    try:
+        with paused_collection():
+            status = _run(args)
             gc.freeze()
+    finally:
+        beside.stop()
     return status
 
 

@@ -10,11 +10,17 @@ hold, never the threads that would release them). The child runs exactly the fun
 the main process would, on the same objects, so the SVG text is the same byte for byte;
 should the child fail in any way, the main process draws what it has not received
 itself.
+
+The child can be forked early (:func:`start`, at the command's start): it then imports
+matplotlib while the main process imports the rest, reads the case and computes, and
+waits for its plan, which :class:`Drawings` sends it (pickled: the same numbers, so the
+same SVG text).
 """
 
 from __future__ import annotations
 
 import contextlib
+import functools
 import os
 import pickle
 import signal
@@ -22,10 +28,11 @@ import struct
 import sys
 import threading
 from collections.abc import Callable, Iterator
-from typing import Any
+from typing import Any, NoReturn
 
 _ALLOWED = [False]
 _HEADER = struct.Struct("<Q")  # the length of the frame that follows [bytes]
+_WAITING: list[tuple[int, int, int]] = []  # a child forked early: (pid, plan fd, frames fd)
 
 
 def allow(allowed: bool = True) -> None:
@@ -42,8 +49,11 @@ class Drawings:
         self.drawn: dict[str, str] = {}
         self.pid: int | None = None
         self.pipe: Any = None
-        if beside and plan and _can_fork():
-            self._fork()
+        if beside and plan:
+            if _WAITING:
+                self._hand_over(*_WAITING.pop())
+            elif _can_fork():
+                self._fork()
 
     def source(self, name: str) -> Callable[[], str]:
         """A function giving the SVG text of figure ``name`` (waits for it if needed)."""
@@ -67,17 +77,18 @@ class Drawings:
             return
         if pid == 0:  # the child: draw, send, and end without any clean-up of its own
             os.close(read)
-            status = 1
-            try:
-                with os.fdopen(write, "wb") as out:
-                    for frame in _frames(self.plan):
-                        out.write(_HEADER.pack(len(frame)) + frame)
-                        out.flush()  # each figure as soon as it is drawn
-                status = 0
-            finally:
-                os._exit(status)
+            _child(lambda: self.plan, write)
         os.close(write)
         self.pid, self.pipe = pid, os.fdopen(read, "rb")
+
+    def _hand_over(self, pid: int, plan_fd: int, frames_fd: int) -> None:
+        """Send the plan to the child :func:`start` forked; it draws from there on."""
+        self.pid, self.pipe = pid, os.fdopen(frames_fd, "rb")
+        try:
+            with os.fdopen(plan_fd, "wb") as out:
+                pickle.dump(self.plan, out, protocol=pickle.HIGHEST_PROTOCOL)
+        except Exception:  # a plan that cannot be sent (or a child gone): draw here
+            self.close()
 
     def _receive(self) -> None:
         """Read the child's next figure; at its end (or a damaged frame) stop listening."""
@@ -104,6 +115,71 @@ class Drawings:
         with contextlib.suppress(ProcessLookupError):  # it has ended already
             os.kill(pid, signal.SIGKILL)
         os.waitpid(pid, 0)
+
+
+def start() -> None:
+    """Fork the child that draws the charts now, where :func:`allow` allows it: it
+    imports matplotlib and waits for the plan of the first :class:`Drawings` with
+    ``beside``; :func:`stop` ends it if none comes."""
+    if _WAITING or not _can_fork():
+        return
+    plan_read, plan_write = os.pipe()
+    frames_read, frames_write = os.pipe()
+    try:
+        pid = os.fork()
+    except OSError:  # no more processes: the charts are drawn here
+        for fd in (plan_read, plan_write, frames_read, frames_write):
+            os.close(fd)
+        return
+    if pid == 0:
+        os.close(plan_write)
+        os.close(frames_read)
+        _child(functools.partial(_plan_from, plan_read), frames_write)
+    os.close(plan_read)
+    os.close(frames_write)
+    _WAITING.append((pid, plan_write, frames_read))
+
+
+def stop() -> None:
+    """End the child :func:`start` forked, if no plan was handed to it."""
+    while _WAITING:
+        pid, plan_fd, frames_fd = _WAITING.pop()
+        os.close(plan_fd)  # it reads the end of its plan, and ends
+        os.close(frames_fd)
+        with contextlib.suppress(ProcessLookupError):
+            os.kill(pid, signal.SIGKILL)
+        os.waitpid(pid, 0)
+
+
+def _plan_from(fd: int) -> dict[str, Callable[[], str]]:
+    """The plan the parent sends on ``fd``, read by a thread while this one imports
+    matplotlib (a plan larger than the pipe holds would otherwise hold up the parent)."""
+    received: list[bytes] = []
+
+    def receive() -> None:
+        with os.fdopen(fd, "rb") as plan:
+            received.append(plan.read())
+
+    reader = threading.Thread(target=receive, daemon=True)
+    reader.start()
+    import gustreport.charts.case  # noqa: F401  matplotlib, while the parent computes
+
+    reader.join()
+    return pickle.loads(received[0])
+
+
+def _child(plan: Callable[[], dict[str, Callable[[], str]]], fd: int) -> NoReturn:
+    """The child's life: get the plan, draw each figure and send it as soon as it is
+    drawn, and end without any clean-up of its own (nor the parent's)."""
+    status = 1
+    try:
+        with os.fdopen(fd, "wb") as out:
+            for frame in _frames(plan()):
+                out.write(_HEADER.pack(len(frame)) + frame)
+                out.flush()
+        status = 0
+    finally:
+        os._exit(status)
 
 
 def _can_fork() -> bool:

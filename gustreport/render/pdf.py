@@ -170,14 +170,17 @@ def render_archival_pdf(
     *,
     revision: str | None = None,
     charts: Mapping[str, Callable[[], str]] | None = None,
+    chart_sizes: Mapping[str, tuple[str, str]] | None = None,
 ) -> bytes:
     """Tagged PDF/A-3a of a page from the packaged templates: the case file attached as
     its source, each ``(bytes, name, description, MIME type)`` of ``data_files`` as data.
 
     ``charts``: ``{name: draw}`` of the page's drawn-on-demand charts (``<img src=
     "gustreport-chart:NAME">``, :func:`gustreport.render.document.chart`), each drawn when
-    the layout first needs its size (so they can be drawn beside the layout,
-    :mod:`gustreport.render.beside`).
+    the layout first needs its size, or, for a chart whose size ``chart_sizes`` gives
+    (``{name: (width, height)}``, the attributes of its SVG's root,
+    :func:`gustreport.charts.sizes.svg_size`), when the pages are painted: so they can be
+    drawn beside the layout (:mod:`gustreport.render.beside`).
 
     Title, author, subject and keywords come from the page's ``<title>`` and ``<meta>``
     elements; ``revision`` (the document's revision, when it has document control) is
@@ -206,7 +209,10 @@ def render_archival_pdf(
     ]
     # WeasyPrint looks an image up in its cache before it fetches it: the charts wait there.
     _install_chart_images(weasyprint)
-    cache = {f"{CHART_URL}{name}": _Chart(draw) for name, draw in (charts or {}).items()}
+    sizes = chart_sizes or {}
+    cache = {
+        f"{CHART_URL}{name}": _Chart(draw, sizes.get(name)) for name, draw in (charts or {}).items()
+    }
     document = weasyprint.HTML(
         string=html, base_url=templates_folder().as_uri() + "/", url_fetcher=fetcher
     ).render(cache=cache)
@@ -226,16 +232,18 @@ class _Chart:
     """A drawn-on-demand chart waiting in WeasyPrint's image cache: made an SVG image
     (:class:`_ChartImage`) by :func:`_install_chart_images` when the page names it."""
 
-    def __init__(self, draw: Callable[[], str]) -> None:
-        self.draw = draw
+    def __init__(self, draw: Callable[[], str], size: tuple[str, str] | None = None) -> None:
+        self.draw, self.size = draw, size
 
 
 class _ChartImage:
     """The SVG image WeasyPrint would have made of the chart's ``data:`` URI, made when
-    the layout first asks for the chart's size."""
+    the layout first asks for the chart's size, or, with its ``size`` known (the
+    ``width`` and ``height`` of its SVG), when it is painted."""
 
-    def __init__(self, draw: Callable[[], str], url: str, fetcher: Any, context: Any):
-        self._draw, self._url, self._fetcher, self._context = draw, url, fetcher, context
+    def __init__(self, chart: _Chart, url: str, fetcher: Any, context: Any):
+        self._draw, self._size = chart.draw, chart.size
+        self._url, self._fetcher, self._context = url, fetcher, context
         self._image: Any = None
 
     def _svg_image(self) -> Any:
@@ -245,11 +253,20 @@ class _ChartImage:
             from weasyprint.images import SVGImage
 
             tree = ElementTree.fromstring(standalone_svg(self._draw()).encode("utf-8"))
+            drawn = (tree.get("width"), tree.get("height"))
+            if self._size is not None and drawn != self._size:  # laid out at another size
+                raise RuntimeError(f"{self._url} drawn at {drawn}, laid out at {self._size}")
             self._image = SVGImage(tree, self._url, self._fetcher, self._context)
         return self._image
 
     def get_intrinsic_size(self, image_resolution: float, font_size: float) -> Any:
-        return self._svg_image().get_intrinsic_size(image_resolution, font_size)
+        if self._size is None:
+            return self._svg_image().get_intrinsic_size(image_resolution, font_size)
+        from weasyprint.svg.utils import size
+
+        # as WeasyPrint's SVGImage computes it from the root's width and height
+        width, height = (size(length, font_size) for length in self._size)
+        return width, height, width / height
 
     def draw(self, stream: Any, width: float, height: float, style: Any) -> None:
         self._svg_image().draw(stream, width, height, style)
@@ -270,7 +287,7 @@ def _install_chart_images(weasyprint: ModuleType) -> None:
                            orientation: Any = "from-image") -> Any:  # fmt: skip
         waiting = cache.get(url) if isinstance(cache, dict) else None
         if isinstance(waiting, _Chart):
-            cache[url] = _ChartImage(waiting.draw, url, url_fetcher, context)
+            cache[url] = _ChartImage(waiting, url, url_fetcher, context)
         return look_up(cache, url_fetcher, options, url, forced_mime_type, context, orientation)
 
     get_image_from_uri.charts = True  # type: ignore[attr-defined]

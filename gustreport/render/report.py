@@ -25,6 +25,7 @@ from gustreport.analysis.notices import CHART_BOX
 from gustreport.analysis.results import Results
 from gustreport.case import Case
 from gustreport.charts.plan import CASE_FIGURES, report_drawings
+from gustreport.charts.sizes import svg_size
 from gustreport.charts.units import Presentation, fmt
 from gustreport.core.constants import G0, RHO0
 from gustreport.output.folder import (
@@ -636,6 +637,7 @@ def _report_files(
         when,
         revision=document_revision(case),
         charts={name: f["draw"] for name, f in context["figures"].items() if f["draw"]},
+        chart_sizes={name: size for name in drawings.plan if (size := svg_size(name))},
     )
     html = template.render(**context, for_pdf=False)  # the charts inline, all drawn by now
     return {REPORT_HTML: html.encode("utf-8"), REPORT_PDF: pdf}

@@ -37,29 +37,53 @@ def test_a_run_leaves_numpys_unused_submodules_unloaded_and_they_load_when_used(
     assert (tmp_path / "paper-sample" / "results.yaml").is_file()
 
 
-def test_a_report_run_draws_its_charts_in_a_child_and_never_imports_matplotlib(tmp_path):
-    """``gustreport run`` of one case (HTML and PDF) forks a child that draws the charts
-    while the main process lays out the PDF (render/beside.py); the main process itself
-    never imports matplotlib."""
+def _forks_of(tmp_path, *options: str) -> list[str]:
+    """The last line printed by ``gustreport run`` of the sample with ``options``, run as
+    the program (``main()``) in a fresh interpreter that records each fork of
+    render/beside.py, each plan handed to a child and each figure received from it."""
     code = (
-        "import sys\n"
-        f"sys.argv = ['gustreport', 'run', {str(CASES / 'paper-sample.yaml')!r},"
+        "import os, sys\n"
+        f"sys.argv = ['gustreport', 'run', {str(CASES / 'paper-sample.yaml')!r}, *{options!r},"
         f" '--quiet', '--out', {str(tmp_path)!r}]\n"
         "from gustreport.render import beside\n"
-        "children = []\n"
-        "fork = beside.Drawings._fork\n"
-        "def recorded(self):\n"
-        "    fork(self)\n"
-        "    children.append(self.pid)\n"
-        "beside.Drawings._fork = recorded\n"
+        "forks, handed, received = [], [], []\n"
+        "fork, hand_over, receive = os.fork, beside.Drawings._hand_over, beside.Drawings._receive\n"
+        "def forked():\n"
+        "    pid = fork()\n"
+        "    if pid:\n"
+        "        mods = sys.modules\n"
+        "        forks.append(('matplotlib' in mods, 'gustreport.analysis' in mods))\n"
+        "    return pid\n"
+        "def hand(self, *args):\n"
+        "    handed.append(args[0])\n"
+        "    hand_over(self, *args)\n"
+        "def got(self):\n"
+        "    receive(self)\n"
+        "    received.append(len(self.drawn))\n"
+        "beside.os.fork = forked\n"
+        "beside.Drawings._hand_over, beside.Drawings._receive = hand, got\n"
         "from gustreport.commands.cli import main\n"
         "status = main()\n"
-        "print(status, len(children), children[0] is not None, 'matplotlib' in sys.modules)\n"
+        "print(status, forks, len(handed), max(received, default=0), 'matplotlib' in sys.modules)\n"
     )
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
-    assert done.stdout.splitlines()[-1] == "0 1 True False"
+    return done.stdout.splitlines()[-1]
+
+
+def test_a_report_run_draws_its_charts_in_a_child_and_never_imports_matplotlib(tmp_path):
+    """``gustreport run`` of one case (HTML and PDF) forks one child at its start, before
+    it imports matplotlib or the analysis (render/beside.py, ``start``); it hands the
+    child the plan of the report's six charts, which the child sends back, while the
+    main process lays out the PDF; the main process itself never imports matplotlib."""
+    assert _forks_of(tmp_path) == "0 [(False, False)] 1 6 False"
     assert (tmp_path / "paper-sample" / "report.pdf").read_bytes().startswith(b"%PDF")
+
+
+def test_a_results_only_run_forks_no_child(tmp_path):
+    """``--no-pdf`` draws no chart: no child is forked for them."""
+    assert _forks_of(tmp_path, "--no-pdf") == "0 [] 0 0 False"
+    assert (tmp_path / "paper-sample" / "results.yaml").is_file()
 
 
 def test_a_report_drawn_on_two_cores_is_byte_for_byte_the_one_drawn_on_one(tmp_path, monkeypatch):

@@ -4,6 +4,7 @@ text either way, and nothing left running."""
 
 from __future__ import annotations
 
+import functools
 import os
 import time
 
@@ -104,3 +105,62 @@ def test_drawings_no_longer_wanted_end_the_child(allowed):
         os.waitpid(pid, 0)
     with pytest.raises(ProcessLookupError):  # and gone
         os.kill(pid, 0)
+
+
+def _drawn_where(name: str, main: int) -> str:
+    return f"<svg>{name} drawn by {'child' if os.getpid() != main else 'main'}</svg>"
+
+
+def _picklable_plan(*names: str) -> dict:
+    """A plan the early child can be handed: functions of the module, pickled by name."""
+    return {name: functools.partial(_drawn_where, name, os.getpid()) for name in names}
+
+
+def test_a_child_started_early_draws_the_plan_it_is_handed(allowed):
+    """start() forks before the plan exists (the program's start); the first Drawings
+    with ``beside`` hands it the plan (pickled) and receives the figures in order."""
+    beside.start()
+    try:
+        ((pid, _, _),) = beside._WAITING
+        drawings = beside.Drawings(_picklable_plan("a", "b"), beside=True)
+        assert drawings.pid == pid and beside._WAITING == []
+        assert drawings.svg("b") == "<svg>b drawn by child</svg>"
+        assert drawings.svg("a") == "<svg>a drawn by child</svg>"
+        drawings.close()
+    finally:
+        beside.stop()
+    with pytest.raises(ChildProcessError):  # reaped
+        os.waitpid(pid, 0)
+
+
+def test_a_plan_that_cannot_be_handed_over_is_drawn_here(allowed):
+    """A plan pickle cannot send (here: lambdas) ends the early child; every figure is
+    then drawn by the main process."""
+    beside.start()
+    ((pid, _, _),) = beside._WAITING
+    drawings = beside.Drawings(_plan("a", "b"), beside=True)
+    assert drawings.pid is None
+    assert drawings.svg("b") == "<svg>b drawn by main</svg>"
+    with pytest.raises(ChildProcessError):  # ended and reaped
+        os.waitpid(pid, 0)
+
+
+def test_stop_ends_an_early_child_no_plan_came_to(allowed):
+    """A run that draws no chart (an invalid case, outputs up to date) ends its early
+    child: nothing is left running, no zombie."""
+    beside.start()
+    beside.start()  # one child at most
+    ((pid, _, _),) = beside._WAITING
+    beside.stop()
+    assert beside._WAITING == []
+    with pytest.raises(ChildProcessError):
+        os.waitpid(pid, 0)
+    with pytest.raises(ProcessLookupError):
+        os.kill(pid, 0)
+
+
+def test_no_early_child_where_forks_are_not_allowed(allowed):
+    beside.allow(False)
+    beside.start()
+    assert beside._WAITING == []
+    beside.stop()  # nothing to stop
