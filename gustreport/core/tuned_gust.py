@@ -1392,8 +1392,9 @@ def _peaks(
     order = np.argsort(n[rc], kind="stable")
     rc, rj = rc[order], rj[order]
     sizes = n[rc]
-    starts = np.flatnonzero(np.r_[True, sizes[1:] != sizes[:-1]]) if sizes.size else sizes
-    for start, stop in zip(starts, [*starts[1:], sizes.size], strict=True):
+    # runs of pairs of one record length; none when no condition decays or no H is finite
+    edges = [0, *(np.flatnonzero(np.diff(sizes)) + 1), sizes.size] if sizes.size else [0]
+    for start, stop in itertools.pairwise(edges):
         size = int(sizes[start])
         for s, e in _batches(rc, start, stop, max(1, _BATCH_VALUES // (size // 2 + 1))):
             c, j = rc[s:e], rj[s:e]

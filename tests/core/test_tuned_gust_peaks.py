@@ -226,6 +226,21 @@ def test_condition_that_does_not_decay_is_nan_in_the_design_values():
     assert v.delta_n_max == pytest.approx([single.delta_n_max] * 2, rel=1e-12)
 
 
+def test_design_values_of_conditions_none_of_which_decays_are_nan():
+    """Every condition undamped (the lateral plane of the test above, alone): no pair is
+    solved and each value is NaN, as the docstring says (this once raised: the runs of
+    equal record length were built from an empty list)."""
+    lat = LateralDerivatives(np.array([-0.0, -0.0]), np.array([0.0, 0.0]), -0.4)
+    kw = dict(
+        U=U, rho=RHO, c=C, b=B, q=Q, S=S, CY_beta_vt=CYB_VT, CY_r_vt=CYR_VT,
+        a_vertical=0.6, a_lateral=0.8, U_ref_mps=17.07, F_g=1.0,
+    )  # fmt: skip
+    v = tuned_gust_design_values(LON, lat, **kw, Y_v_gust=-0.2)
+    assert np.isnan(v.Y_vt_max_N).all() and np.isnan(v.critical_H_lateral_m).all()
+    single = tg.tuned_gust_response(LON, LAT, **kw, Y_v_gust=-0.2)
+    assert v.delta_n_max == pytest.approx([single.delta_n_max] * 2, rel=1e-12)
+
+
 def test_history_keeps_every_step_and_the_decay():
     """A history shorter than 4001 points keeps the record's step (no thinning), and it
     runs past the gust until the response has decayed: 8/σ after the gust end leaves
