@@ -13,7 +13,11 @@ test):
   altitude;
 - plunge only (M terms zero) → the analytic first-order-lag solution written here;
 - the zero-phase filter against a direct Poisson-kernel quadrature of the 1−cos gust;
-- refinement of the critical H against a brute-force dense scan; design values.
+- refinement of the critical H against a brute-force dense scan; design values;
+- overridden gust derivatives against the state space of gustreport.core.verification,
+  conditions that differ only in U_ref against linearity (Δn ∝ U_ref), the record length
+  against ln(1/decay_tolerance)/σ of Eq. 9 / Eq. 15, repeated gradients against a stable
+  sort.
 """
 
 from __future__ import annotations
@@ -693,3 +697,135 @@ def test_design_values_of_many_conditions_equal_the_single_condition_search():
     assert v1.delta_n_max.shape == (1,)
     assert v1.delta_n_max[0] == pytest.approx(v.delta_n_max[1], rel=1e-12)
     assert v.Y_vt_max_N[2] == pytest.approx(v.Y_vt_max_N[0], rel=1e-12)  # same lateral plane
+
+
+# --------------------------------------------------------------------------------------
+# Gust derivatives, many conditions, record length, the order of the gradients
+# --------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("plane", ["longitudinal", "lateral"])
+def test_gust_derivatives_drive_the_state_space_of_the_verification(plane):
+    """With every gust derivative overridden (M_w' = 1.5 M_w; Y_v' = 0.5 Y_v, N_v' = 1.5 N_v),
+    the history's filtered gust fed to the state space built here by
+    gustreport.core.verification with the same gust derivatives gives the history's
+    response (2e-3, the first-order hold against the FFT, as above), and the time
+    integration gives the FFT peaks (1e-4, as above)."""
+    case = CASES["utility-single"]
+    H = GRID[20]
+    if plane == "longitudinal":
+        gust = dict(M_w_gust=1.5 * case.lon.M_w)
+        system = longitudinal_state_space(case.lon, case.U, **gust)
+    else:
+        gust = dict(Y_v_gust=0.5 * case.lat.Y_v, N_v_gust=1.5 * case.lat.N_v)
+        system = lateral_state_space(
+            case.lat, case.U, case.q, case.S, case.b, case.CYb_vt, case.CYr_vt, **gust
+        )
+    solve = getattr(case, plane)
+    r = solve(GRID[18:23], U_DS[18:23], history_H_m=[H], **gust)
+    hist = r.histories[0]
+    y = simulate(system, np.asarray(hist.gust_mps), hist.t_s[1] - hist.t_s[0])
+    scale = np.abs(hist.response).max()
+    assert np.abs(y - hist.response).max() < 2e-3 * scale
+    t = solve(GRID[18:23], U_DS[18:23], method="time", **gust)
+    assert t.peak_abs == pytest.approx(r.peak_abs, rel=1e-4)
+
+
+def _light_twin():
+    """Derivatives and flight data of a light twin (those of the docstring of
+    tuned_gust_design_values)."""
+    lon = LongitudinalDerivatives(-1.6, -0.05, -0.003, -2.4)
+    lat = LateralDerivatives(-0.2, 0.01, -0.4)
+    kw = dict(U=120.0, rho=1.0, c=1.6, b=11.0, q=7200.0, S=16.0, CY_beta_vt=-0.3,
+              CY_r_vt=0.2, a_vertical=0.6, a_lateral=0.8)  # fmt: skip
+    return lon, lat, kw
+
+
+def test_design_values_of_conditions_that_differ_only_in_U_ref_scale_with_it():
+    """Two conditions that differ only in U_ref (every other argument a scalar): the system
+    is linear and U_ds ∝ U_ref (25.341(a)(4)), so Δn_max and Y_VT,max scale with U_ref
+    and the critical gradients are the same (1e-12: rounding); each equals the single
+    condition's search with the same overridden Y_v' and decay tolerance (1e-12; on the
+    grid, without refinement, for speed)."""
+    lon, lat, kw = _light_twin()
+    U_ref = np.array([17.07, 11.0])
+    num = dict(Y_v_gust=-0.1, decay_tolerance=1e-4, F_g=0.9)
+    v = tg.tuned_gust_design_values(lon, lat, **kw, U_ref_mps=U_ref, **num, refine=False)
+    assert v.delta_n_max.shape == (2,)
+    ratio = U_ref[1] / U_ref[0]
+    assert v.delta_n_max[1] == pytest.approx(ratio * v.delta_n_max[0], rel=1e-12)
+    assert v.Y_vt_max_N[1] == pytest.approx(ratio * v.Y_vt_max_N[0], rel=1e-12)
+    assert v.critical_H_lateral_m[1] == pytest.approx(v.critical_H_lateral_m[0], rel=1e-12)
+    one = tuned_gust_response(lon, lat, **kw, U_ref_mps=17.07, **num, refine=False)
+    assert v.delta_n_max[0] == pytest.approx(one.delta_n_max, rel=1e-12)
+    assert v.Y_vt_max_N[0] == pytest.approx(one.Y_vt_max_N, rel=1e-12)
+    assert v.critical_H_longitudinal_m[0] == pytest.approx(one.critical_H_longitudinal_m, rel=1e-12)
+
+
+def test_design_values_of_conditions_with_grids_of_different_widths():
+    """Two speeds whose grids differ in size (at 120 m/s both tuned gradients lie in the
+    range, at 40 m/s the flat-yaw one, πU/ω0β, does not): each condition equals its single
+    search (1e-12; without refinement, for speed)."""
+    lon, lat, kw = _light_twin()
+    U = np.array([120.0, 40.0])
+    kw = kw | dict(U=U, q=0.5 * U**2)
+    v = tg.tuned_gust_design_values(lon, lat, **kw, U_ref_mps=17.07, F_g=1.0, refine=False)
+    assert v.gradients_longitudinal[0] != v.gradients_longitudinal[1]
+    for i in range(2):
+        one = tuned_gust_response(lon, lat, **kw | dict(U=U[i], q=0.5 * U[i] ** 2),
+                                  U_ref_mps=17.07, F_g=1.0, refine=False)  # fmt: skip
+        assert v.delta_n_max[i] == pytest.approx(one.delta_n_max, rel=1e-12)
+        assert v.Y_vt_max_N[i] == pytest.approx(one.Y_vt_max_N, rel=1e-12)
+
+
+@pytest.mark.parametrize("plane", ["longitudinal", "lateral"])
+def test_record_length_is_the_decay_of_the_slowest_mode_or_the_minimum_asked(plane):
+    """A heavily damped airplane (Eq. 9 / Eq. 15, complex poles whose decay rate σ is
+    written here from the characteristic equation, 40 1/s), a = 0, gusts of 30 and 40 ft:
+    the record covers the gust and the decay to 1e-7, ln(1e7)/σ, with room (at most 1.5×
+    that): below 1 s; with min_record_s = 3 s at least 3 s, and the peaks the same (1e-6:
+    the periodic record has decayed to 1e-7 either way)."""
+    U, H = 200.0, np.array([30 * FOOT, 40 * FOOT])
+    U_ds = U_REF_SL * (H / (350 * FOOT)) ** (1 / 6)
+    if plane == "longitudinal":
+        d = LongitudinalDerivatives(Z_w=-40.0, M_w=-1.0, M_wdot=0.0, M_q=-40.0)
+        damping, w0sq = d.M_q + d.Z_w + U * d.M_wdot, d.Z_w * d.M_q - U * d.M_w
+
+        def solve(**kw):
+            return longitudinal_gust_response(d, U, 1.0, 1.6, 0.0, H, U_ds, **kw)
+    else:
+        d = LateralDerivatives(Y_v=-40.0, N_v=1.0, N_r=-40.0)
+        damping, w0sq = d.N_r + d.Y_v, d.N_r * d.Y_v + U * d.N_v
+
+        def solve(**kw):
+            return lateral_gust_response(
+                d, U, 1.0, 1.6, 0.0, 7200.0, 16.0, 11.0, -0.3, 0.2, H, U_ds, **kw
+            )
+
+    # s² − damping s + ω0² = 0: complex roots, decay rate σ = −damping/2
+    assert damping**2 < 4 * w0sq
+    sigma = -damping / 2
+    needed = 2 * H[-1] / U + math.log(1e7) / sigma
+    r = solve()
+    assert needed <= r.record_s <= 1.5 * needed < 1.0
+    longer = solve(min_record_s=3.0)
+    assert longer.record_s >= 3.0
+    assert longer.peak_abs == pytest.approx(r.peak_abs, rel=1e-6)
+
+
+def test_gradients_given_twice_keep_their_order():
+    """Gradients given unsorted, some several times with different U_ds: each (H, U_ds)
+    pair stays together, sorted by H with equal H in the order given (a stable sort,
+    written here with Python's sorted); the peak per unit U_ds is the same for equal H
+    (linearity, 1e-12)."""
+    case = CASES["utility-single"]
+    H = np.array([20.0, 10.0, 20.0, 20.0, 10.0, 15.0] * 4)
+    U_ds = np.linspace(5.0, 16.5, H.size)
+    r = case.longitudinal(H, U_ds)
+    pairs = sorted(zip(H.tolist(), U_ds.tolist(), strict=True), key=lambda p: p[0])
+    assert r.H_m.tolist() == [p[0] for p in pairs]
+    assert r.U_ds_mps.tolist() == [p[1] for p in pairs]
+    per_unit = r.peak_max / r.U_ds_mps
+    for h in (10.0, 15.0, 20.0):
+        same = per_unit[r.H_m == h]
+        assert same == pytest.approx(np.full(same.size, same[0]), rel=1e-12)
