@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import pytest
@@ -188,3 +189,34 @@ def test_design_values():
     assert design_values(25.91, 0.081).Y_vt_N is None
     with pytest.raises(ValueError):
         design_values(-1.0, 0.08)
+
+
+def test_details_name_the_envelope_and_the_table_entries_used(app_g):
+    """details["envelope"] is "design" or "supplementary" (the docstring); the sources are
+    the table entries behind the number: at sea level, the first breakpoint of (b)(3)(i)
+    alone (constant below it); between two breakpoints, both."""
+    for supplementary, envelope in ((False, "design"), (True, "supplementary")):
+        _, details = turbulence_intensity(app_g, "VC", 0.0, supplementary=supplementary)
+        assert details["envelope"] == envelope
+    _, sea_level = turbulence_intensity(app_g, "VC", 0.0)
+    assert sea_level["sources"] == [("14 CFR 25 App. G (b)(3)(i)", "V")]
+    _, between = turbulence_intensity(app_g, "VC", 55_000 * FT)
+    assert between["sources"] == [("14 CFR 25 App. G (b)(3)(i)", "V")] * 2
+
+
+def test_above_the_table_the_message_names_the_basis(app_g):
+    with pytest.raises(ValueError, match="where far25-appendix-g defines no U_sigma"):
+        turbulence_intensity(app_g, "VC", 80_100 * FT)
+
+
+def test_fg_constant_of_the_basis_reaches_turbulence_intensity(amdt141):
+    """The 250,000 ft of F_gz = 1 - Z_mo/250,000 ft is the basis' value (25.341(a)(6)), read
+    by turbulence_intensity: a basis with 100,000 ft, R1 = R2 = 1 (F_gm = 1) and
+    Z_mo = 25,000 ft gives F_gz = 0.75, F_g = (0.75 + 1)/2 = 0.875 at sea level, so
+    U_sigma = U_sigma_ref F_g = 90 * 0.875 = 78.75 fps at V_C (25.341(b)(3)(i))."""
+    constant = dataclasses.replace(amdt141.F_gz_altitude_m, value=100_000 * FT)
+    basis = dataclasses.replace(amdt141, F_gz_altitude_m=constant)
+    prof = FlightProfile(R1=1.0, R2=1.0, Z_mo_m=25_000 * FT)
+    u_sigma, details = turbulence_intensity(basis, "VC", 0.0, prof)
+    assert details["F_g"] == pytest.approx(0.875, rel=1e-15)
+    assert u_sigma / FT == pytest.approx(78.75, rel=1e-12)

@@ -105,6 +105,117 @@ def test_condition_number_is_at_least_one():
     assert finite.mean() > 0.8 and np.all(cond[finite] >= 1 - 1e-12)
 
 
+def _condition_by_definition(ak0, sk0, zeta, beta_max):
+    """R_j and the condition number of each (j = 0, 2, 4, 6) from the definition in the
+    docstring of gustreport.core.dryden, worked out here independently in mpmath (30
+    digits): the partial fractions in t = beta^2 (the residues at the resonance poles tau,
+    roots of t^2 + (4 zeta^2 - 2) t + 1; at the double Dryden pole t = -q^2, q = 1/sk0,
+    the value and the derivative of h = (t + q^2)^2 f by mpmath.diff), each term integrated
+    with E_1 (a > 0: int_0^B e^(-a beta)/(beta - z) = g(-az) - e^(-aB) g(a(B - z)),
+    g = e^w E_1; 1/(beta^2 - u^2) split into 1/(beta - u) and 1/(beta + u)) or with arctan
+    (a = 0). The condition number: the sum of the moduli of the coefficients times the moduli
+    of the pieces (each E_1 value, or the elementary integral), over the modulus of the
+    result."""
+    with mpmath.workdps(30):
+        a, s, z = (mpmath.mpf(x) for x in (ak0, sk0, zeta))
+        big = mpmath.inf if math.isinf(beta_max) else mpmath.mpf(beta_max)
+        q = 1 / s
+        q2 = q * q
+        c = 1 - 2 * z * z
+        root = mpmath.sqrt(mpmath.mpc(c * c - 1))
+        ta, tb = c + root, c - root
+        poles = []
+        for t in (ta, tb):
+            u = mpmath.sqrt(mpmath.mpc(t))
+            poles.append(u if mpmath.im(u) > 0 else -u)
+
+        def g(w):
+            return mpmath.exp(w) * mpmath.e1(w)
+
+        def j_and_moduli(w, b):  # int_0^b e^(-a beta)/(beta - w) d beta
+            head = g(-a * w)
+            if b == mpmath.inf:
+                return head, abs(head)
+            tail = mpmath.exp(-a * b) * g(a * (b - w))
+            return head - tail, abs(head) + abs(tail)
+
+        def k1(u, b):  # int_0^b e^(-a beta)/(beta^2 - u^2) d beta
+            if a == 0:
+                v = -1j * u
+                val = (mpmath.pi / 2 if b == mpmath.inf else mpmath.atan(b / v)) / v
+                return val, abs(val)
+            jp, mp_ = j_and_moduli(u, b)
+            jm, mm = j_and_moduli(-u, b)
+            return (jp - jm) / (2 * u), (mp_ + mm) / (2 * abs(u))
+
+        def k2(b):  # int_0^b e^(-a beta)/(beta^2 + q^2)^2 d beta, by parts
+            bq = 0 if b == mpmath.inf else b / (b * b + q2)
+            if a == 0:
+                val = (bq + (mpmath.pi / 2 if b == mpmath.inf else mpmath.atan(b / q)) / q) / 2 / q2
+                return val, val
+            j, mod = j_and_moduli(1j * q, b)
+            e = 0 if b == mpmath.inf else mpmath.exp(-a * b) * bq
+            val = (e + a * mpmath.re(j) + mpmath.im(j) / q) / (2 * q2)
+            return val, (e + a * mod + mod / q) / (2 * q2)
+
+        out = []
+        for m in range(4):  # j = 2m
+            b = big if m == 3 else mpmath.inf
+
+            def p(t, m=m):  # the numerator of the rational part
+                return t**m * q2 * (q2 + 3 * t)
+
+            def h(t):
+                return p(t) / ((t - ta) * (t - tb))
+
+            coefficients = [
+                p(ta) / ((ta - tb) * (ta + q2) ** 2),  # residues at tau_a, tau_b
+                p(tb) / ((tb - ta) * (tb + q2) ** 2),
+                mpmath.diff(h, -q2),
+                h(-q2),
+            ]
+            terms = [k1(poles[0], b), k1(poles[1], b), k1(1j * q, b), k2(b)]
+            val = sum(cf * kk[0] for cf, kk in zip(coefficients, terms, strict=True))
+            mag = sum(abs(cf) * kk[1] for cf, kk in zip(coefficients, terms, strict=True))
+            if m == 3:  # the constant 3 q^2 the integrand tends to
+                e0 = b if a == 0 else -mpmath.expm1(-a * b) / a
+                val, mag = val + 3 * q2 * e0, mag + 3 * q2 * e0
+            out.append((float(mpmath.re(val) * s / mpmath.pi), float(mag / abs(mpmath.re(val)))))
+        return out
+
+
+# under- and overdamped, a > 0 and a = 0, R_6 to infinity or to a beta_max small enough
+# that R_6 has the largest condition number (its terms cancel: R_6 ~ B^7 for small B)
+CONDITION_POINTS = [
+    (0.03, 21.2, 0.292, 10.0),  # the paper's sample: R_0 the worst conditioned
+    (0.03, 5.0, 2.0, 10.0),  # overdamped, cond 81
+    (0.5, 2.0, 0.6, 1.0),  # R_6 to 1 the worst
+    (0.2, 1.5, 3.0, 0.7),  # overdamped, R_6 to 0.7: cond 1.2e4
+    (1.0, 0.5, 1.5, np.inf),  # overdamped, R_6 untruncated the worst
+    (0.0, 1.0, 1.25, 10.0),  # the hand derivation below: cond 14 (of R_2)
+    (0.0, 3.0, 0.4, 1.0),  # no attenuation, underdamped, R_6 to 1 the worst
+]
+
+
+@pytest.mark.parametrize("point", CONDITION_POINTS)
+def test_condition_number_by_its_definition(point):
+    """closed_form_integrals' condition number (which chooses between the closed form and
+    the quadrature) is the largest of the four of _condition_by_definition, to 1e-10
+    relative (both are ratios of sums of moduli evaluated in double precision; measured
+    agreement 1e-13 at cond 1.2e4). The independent R_j check the decomposition against
+    the quadrature path at 1e-11. At (0, 1, 1.25, 10) by hand, with the terms of R_2 in
+    test_no_attenuation_hand_derivation: (4 + 44 + 90 + 30)/135 over 4/45 = 14."""
+    by_definition = _condition_by_definition(*point)
+    with np.errstate(all="ignore"):
+        _, cond = closed_form_integrals(*(np.array([x]) for x in point))
+    expected = max(c for _, c in by_definition)
+    assert cond[0] == pytest.approx(expected, rel=1e-10)
+    quad = dryden_quadrature(np.array([point]))[0]
+    np.testing.assert_allclose([r for r, _ in by_definition], quad, rtol=RTOL, atol=0)
+    if point == (0.0, 1.0, 1.25, 10.0):
+        assert cond[0] == pytest.approx(14.0, rel=1e-13)
+
+
 def test_closed_form_and_quadrature_agree():
     pts, _ = load_dryden_references()
     cf, cond = closed_form_integrals(*(np.ascontiguousarray(x) for x in pts.T))
@@ -242,6 +353,25 @@ def test_e1_scaled_where_scipy_exp1_is_inaccurate():
     with mpmath.workdps(25):
         ref = np.array([complex(mpmath.exp(mpmath.mpc(x)) * mpmath.e1(mpmath.mpc(x))) for x in w])
     assert np.max(np.abs(e1_scaled(w) / ref - 1)) < 2e-15
+
+
+def test_e1_scaled_at_the_bounds_of_the_continued_fraction_region():
+    """The continued fraction serves Re w > 0 with |w| >= 2 and |arg w| <= 1.2 (or
+    |w| >= 40), scipy's exp1 the rest. Just inside the region near its corners (|w| 2.1
+    to 2.3, Re w < 1; |w| < 3 close to the real axis) exp1 is 3e-15 to 1.2e-14 off, the
+    continued fraction within 2e-15 (measured); just beyond |arg w| = 1.2 near |w| = 2 the
+    60-term fraction is 5e-14 to 2e-13 off, exp1 within 1e-14. References: mpmath, 25
+    digits."""
+    inside = np.array([2.3 * np.exp(-1.15j), 2.1 * np.exp(-1.1j), 2.5 * np.exp(-0.1j),
+                       2.1 * np.exp(-0.31j)])  # fmt: skip
+    beyond = np.array([2.0 * np.exp(-1.52j), 2.05 * np.exp(-1.45j), 2.0 * np.exp(-1.56j)])
+    for w, tol in ((inside, 2e-15), (beyond, 1e-14)):
+        with mpmath.workdps(25):
+            ref = np.array(
+                [complex(mpmath.exp(mpmath.mpc(x)) * mpmath.e1(mpmath.mpc(x))) for x in w]
+            )
+        err = np.abs(e1_scaled(w) / ref - 1)
+        assert err.max() < tol, f"worst {err.max():.1e} at {w[err.argmax()]}"
 
 
 # (f) cumulative ---------------------------------------------------------------------------

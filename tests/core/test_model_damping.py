@@ -82,3 +82,25 @@ def test_undamped_message_unchanged():
         "the short period is not damped: M_q + Z_w + U·M_ẇ = 0 1/s ≥ 0 gives ζ = -0; "
         "the stationary response does not exist"
     )
+
+
+def test_zeta_exactly_ten_accepted():
+    """The limit itself belongs to the accepted range (0 < zeta <= 10, the domain of the
+    response integrals). Flat yaw with Y_v = -1, N_r = -39, N_v = -0.5, U = 70 (all exact
+    in binary): omega0^2 = N_r Y_v + U N_v = 39 - 35 = 4, 2 zeta omega0 = -(N_r + Y_v) = 40,
+    so zeta = 40/4 = 10 exactly (Eq. 15)."""
+    mode = flat_yaw(LateralDerivatives(Y_v=-1.0, N_v=-0.5, N_r=-39.0), 70.0, C, L, A)
+    assert (mode.omega0, mode.zeta, mode.gamma) == (2.0, ZETA_MAX, 40.0)
+
+
+def test_no_force_derivative_refused_naming_the_damping_derivatives():
+    """Z_w = 0 (no lift slope) leaves gamma = (M_q + Z_w + U M_wdot)/Z_w of Eq. (9)
+    undefined although the mode is stable and damped: omega0^2 = -U M_w = 4,
+    zeta = 2/(2 * 2) = 0.5. Refused with the derivatives of the damping sum."""
+    d = LongitudinalDerivatives(Z_w=0.0, M_w=-0.04, M_wdot=0.0, M_q=-2.0)
+    with pytest.raises(ModeError, match=r"no aerodynamic force derivative \(γ undefined\)") as err:
+        short_period(d, U, C, L, A)
+    assert err.value.derivatives == ("Cm_q", "Cm_alphadot", "CL_alpha")
+    with pytest.raises(ModeError, match="flat-yaw mode has no aerodynamic force") as err:
+        flat_yaw(LateralDerivatives(Y_v=0.0, N_v=0.04, N_r=-2.0), U, C, L, A)
+    assert err.value.derivatives == ("Cn_r", "CY_beta")
