@@ -495,14 +495,43 @@ def discrete_values(case: Case) -> DiscreteResults:
         K_gt=g.K_gt,
         Y_vt_N=g.Y_vt_N if lateral else None,
         yaw_radius_of_gyration_m=None if vt is None else vt.yaw_radius_of_gyration_m,
-        sources=tuple(
-            Source(f"U_de {fl.speed_point} = {v.value / FT:.4g} fps", v.source, v.status)
-            for v in used
-        )
-        if vertical or lateral
-        else (),
+        sources=_discrete_sources(basis, fl.speed_point, used) if vertical or lateral else (),
         requirement=requirement,
     )
+
+
+def _discrete_sources(basis: discrete.DiscreteBasis, point: str, used: list) -> tuple[Source, ...]:
+    """The U_de table values used, as the regulation prints them, each with its altitude
+    band (a case above the constant band interpolates towards the 50,000 ft value)."""
+    low_ft = basis.altitude_low_m.value / FT
+    high_ft = basis.altitude_high_m.value / FT
+    bands = (f"sea level to {low_ft:,.0f} ft", f"{high_ft:,.0f} ft")
+    return tuple(
+        Source(f"U_de {point}, {band} = {v.value / FT:.4g} fps EAS", v.source, v.status)
+        for band, v in zip(bands, used, strict=False)
+    )
+
+
+def _altitude(altitude_m: float) -> str:
+    """A table breakpoint's altitude as the regulation states it."""
+    return "sea level" if altitude_m == 0 else f"{altitude_m / FT:,.0f} ft"
+
+
+def _continuous_sources(point: str, details: dict) -> tuple[Source, ...]:
+    """The U_σ table breakpoints used (U_σ at V_C against altitude), then the speed-point
+    factor and the flight profile alleviation factor, as the regulation prints them."""
+    used = details["breakpoints"]
+    rows = [
+        (f"U_sigma VC, {_altitude(bp.altitude_m)} = {bp.U_sigma_mps / FT:.4g} fps TAS",
+         bp.source, bp.status)
+        for bp in used
+    ]  # fmt: skip
+    rest = details["sources"][len(used) :]  # the factor's source, then F_g's (if used)
+    if details["F_g"] is not None:
+        rows.append(("F_g from Z_mo (F_gz = 1 − Z_mo/250,000 ft)", *rest.pop()))
+    if rest:
+        rows.append((f"U_sigma factor at {point} = {details['speed_factor']:g}", *rest.pop()))
+    return tuple(Source(*row) for row in dict.fromkeys(rows))
 
 
 def design_values(case: Case, lo: Longitudinal, la: Lateral) -> DesignResults:
@@ -527,9 +556,7 @@ def design_values(case: Case, lo: Longitudinal, la: Lateral) -> DesignResults:
         n_limit_pos=values.n_limit_pos,
         n_limit_neg=values.n_limit_neg,
         Y_vt_N=values.Y_vt_N,  # type: ignore[arg-type]  (Ā_yVT is always given here)
-        sources=tuple(
-            Source("U_sigma", src, status) for src, status in dict.fromkeys(details["sources"])
-        ),
+        sources=_continuous_sources(fl.speed_point, details),
         applicability=continuous_applicability(case),
     )
 

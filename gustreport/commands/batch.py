@@ -104,9 +104,18 @@ def run_one(path: str, out_dir: str, pdf: bool, strict: bool = False) -> CaseOut
         case.id,
         summary_row(run.results.to_dict(), path),
         files=tuple(str(f) for f in run.files),
-        warnings=run.results.warnings,
+        warnings=run.results.warnings + _report_warnings(case, pdf),
         notices=run.results.notices,
     )
+
+
+def _report_warnings(case: Any, pdf: bool) -> tuple[str, ...]:
+    """The rendered report's own warnings (revisions dated after the report date)."""
+    if not pdf:
+        return ()
+    from gustreport.render.report import document_date_warnings  # imported by the render
+
+    return document_date_warnings(case)
 
 
 def _run_one_in_worker(path: str, out_dir: str, pdf: bool, strict: bool = False) -> CaseOutcome:

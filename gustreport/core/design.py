@@ -360,7 +360,8 @@ def turbulence_intensity(
         ``U_sigma_table_mps`` (V_C or reference value from the table),
         ``speed_factor``, ``F_g`` (None if not used), ``envelope``
         (``"design"``/``"supplementary"``), ``sources`` (list of
-        (source, status) pairs behind the number), ``notes`` (list of str).
+        (source, status) pairs behind the number), ``breakpoints`` (the table's
+        breakpoints used), ``notes`` (list of str).
 
     Raises
     ------
@@ -386,6 +387,7 @@ def turbulence_intensity(
         "F_g": F_g,
         "envelope": "supplementary" if supplementary else "design",
         "sources": sources,
+        "breakpoints": used,
         "notes": notes,
     }
     return _intensity(U_table, factor, F_g), details

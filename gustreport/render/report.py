@@ -17,6 +17,7 @@ computing), the HTML for the browser and for the PDF, and the tagged PDF/A-3a.
 from __future__ import annotations
 
 import datetime as dt
+import re
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -26,8 +27,8 @@ from gustreport.analysis.results import Results
 from gustreport.case import Case
 from gustreport.charts.plan import CASE_FIGURES, report_drawings
 from gustreport.charts.sizes import svg_size
-from gustreport.charts.units import Presentation, fmt
-from gustreport.core.constants import G0, RHO0
+from gustreport.charts.units import SI, Presentation, fmt
+from gustreport.core.constants import FT, G0, RHO0
 from gustreport.output.folder import (
     ENVELOPE_CSV,
     REPORT_HTML,
@@ -66,6 +67,7 @@ SECTIONS = (
     ("coefficients", "Intermediate coefficients"),
     ("response", "Response: Ā and N0"),
     ("discrete", "Discrete-gust comparison (Table 2)"),
+    ("vn", "V-n diagram"),
     ("mission", "Mission analysis"),
     ("envelope", "Envelope of flight conditions"),
     ("paper", "Comparison with the paper's sample calculation"),
@@ -77,6 +79,7 @@ SECTIONS = (
 there is something to show."""
 
 OPTIONAL: dict[str, Callable[[Case, Results, Any], bool]] = {
+    "vn": lambda case, results, verification: results.flight_envelope is not None,
     "mission": lambda case, results, verification: results.mission is not None,
     "envelope": lambda case, results, verification: case.envelope is not None,
     "paper": lambda case, results, verification: case.report.paper_sample,
@@ -228,16 +231,16 @@ def _von_karman_rows(results: Results, units: Presentation) -> list[dict]:
     ]  # fmt: skip
 
 
-def _sources(results: Results) -> list[dict]:
+def _sources(results: Results, units: Presentation) -> list[dict]:
     """Regulation values used, with where they come from and their [V]/[C]/[R] tag (the
-    value as the regulation prints it)."""
+    value as the regulation prints it, with the report's units beside it)."""
     rows = []
     for block in (results.discrete, results.design):
         for src in block.sources:
             rows.append(
                 {
                     "basis": block.basis,
-                    "value": regulation_value_text(src.value),
+                    "value": regulation_value_text(src.value, units),
                     "source": src.source,
                     "status": f"[{src.status}]",
                 }
@@ -245,13 +248,27 @@ def _sources(results: Results) -> list[dict]:
     return rows
 
 
-def regulation_value_text(value: str) -> str:
-    """A regulation value as the results record it (``'U_de VC = 50 fps'``) in the
-    report's formula notation (``'U_de at V_C = 50 ft/s'``, typeset by ``sym``)."""
-    text = value.replace("U_sigma", "U_σ").replace(" fps", " ft/s")
-    for point in ("VB", "VC", "VD"):
-        text = text.replace(f" {point} ", f" at V_{point[1]} ")
-    return text
+_SPEED_POINT = re.compile(r"\b(U_de|U_sigma) (V[BCD])\b")
+_AT_POINT = re.compile(r"\bat (V[BCD])\b")
+_FPS = re.compile(r"(\d+(?:\.\d+)?) fps\b")
+
+
+def regulation_value_text(value: str, units: Presentation | None = None) -> str:
+    """A regulation value as the results record it (``'U_de VC, sea level to 20,000 ft =
+    50 fps'``) in the report's formula notation (``'U_de at V_C, ... = 50 ft/s'``, typeset
+    by ``sym``); in ``units`` other than the regulation's, the converted value beside it
+    (``'50 ft/s (15.24 m/s)'``)."""
+    text = _SPEED_POINT.sub(lambda m: f"{m[1]} at V_{m[2][1]}", value)
+    text = _AT_POINT.sub(lambda m: f"at V_{m[1][1]}", text)
+    text = text.replace("U_sigma", "U_σ")
+
+    def beside(m: re.Match[str]) -> str:
+        printed = f"{m[1]} ft/s"
+        if units is None or units.mode == "US":
+            return printed
+        return f"{printed} ({SI.quantity('gust_velocity', float(m[1]) * FT)})"
+
+    return _FPS.sub(beside, text)
 
 
 def _basis_details(results: Results, units: Presentation) -> list[dict]:
@@ -446,6 +463,32 @@ def _chart_box(results: Results) -> list[dict]:
     return out
 
 
+def late_revisions(case: Case, when: dt.datetime) -> list[str]:
+    """A note for each revision of the document block (its date, its history) dated after
+    the report's date ``when``: the report would predate its own revisions (a typing
+    error in a date, or ``SOURCE_DATE_EPOCH`` set to an older date)."""
+    d = case.document
+    if d is None:
+        return []
+    dates = {h.revision: h.date for h in d.history}
+    if d.date is not None:
+        dates[d.revision] = d.date
+    report = when.date()
+    late = [f"revision {rev} ({date.isoformat()})" for rev, date in dates.items() if date > report]
+    if not late:
+        return []
+    return [
+        f"{' and '.join(late)} {'is' if len(late) == 1 else 'are'} dated after the report "
+        f"date {report.isoformat()} (the rendering date, or the reproducible-build date "
+        f"when one is set): check the document's dates"
+    ]
+
+
+def document_date_warnings(case: Case) -> tuple[str, ...]:
+    """The console's warnings for a rendered report (see :func:`late_revisions`)."""
+    return tuple(late_revisions(case, report_datetime()))
+
+
 def _metadata(case: Case, results: Results, document: dict) -> dict:
     """Title, author and keywords of the page head and the PDF (document control, when
     the case has it)."""
@@ -515,7 +558,7 @@ def report_context(
         for i, (sid, title) in enumerate(shown_sections(case, results, shown))
     ]
     figures = _figures(case, results, units, drawings)
-    document = document_control(case, when)
+    document = {**document_control(case, when), "date_notes": late_revisions(case, when)}
     meta = _metadata(case, results, document)
     found = summary.criteria(case, results)
     head = page_head(
@@ -550,7 +593,7 @@ def report_context(
             "Y_vt_ratio": fmt(results.comparison.Y_vt_ratio),
             "remark": results.comparison.remark,
         },
-        "sources": _sources(results),
+        "sources": _sources(results, units),
         "basis_details": _basis_details(results, units),
         "mission": _mission(results, units),
         "tuned_gust": tuned_gust_view(results, figures, sources, units),  # adds its figures
@@ -590,7 +633,18 @@ def render_documents(
 
 def _pages(context: dict, for_pdf: tuple[bool, ...]) -> list[str]:
     template = environment().get_template("report.html.j2")
-    return [template.render(**context, for_pdf=flag) for flag in for_pdf]
+    return [template.render(**_for(context, flag), for_pdf=flag) for flag in for_pdf]
+
+
+def _for(context: dict, for_pdf: bool) -> dict:
+    """The context of the PDF's page, or of the browser's: the HTML file is written by
+    the templates alone, so only the PDF says it was rendered with WeasyPrint."""
+    if for_pdf:
+        return context
+    return {
+        **context,
+        "renderer": f"its HTML templates (this file); the PDF by {context['renderer']}",
+    }
 
 
 def render_report(
@@ -639,5 +693,5 @@ def _report_files(
         charts={name: f["draw"] for name, f in context["figures"].items() if f["draw"]},
         chart_sizes={name: size for name in drawings.plan if (size := svg_size(name))},
     )
-    html = template.render(**context, for_pdf=False)  # the charts inline, all drawn by now
+    html = template.render(**_for(context, False), for_pdf=False)  # charts inline, all drawn
     return {REPORT_HTML: html.encode("utf-8"), REPORT_PDF: pdf}

@@ -325,6 +325,21 @@ def discrete_tail_requirement(case: Case, results: Results, units: Presentation)
     )
 
 
+SUPPLEMENTARY_STATUS = "shown, supplementary: not a requirement of the case's basis"
+"""The status of a Part 25 continuous-turbulence row in a Part 23 report (App. G, 25.341(b)
+are not Part 23 requirements; the values are shown beside the discrete gust)."""
+
+
+def _continuous_status(results: Results) -> str:
+    """Shown; for a Part 23 airplane, shown as supplementary (results.design.applicability)."""
+    return SUPPLEMENTARY_STATUS if is_supplementary(results) else SHOWN
+
+
+def is_supplementary(results: Results) -> bool:
+    """Whether the continuous-turbulence values are supplementary to the case's basis."""
+    return results.design.applicability.startswith("supplementary")
+
+
 def continuous_load_factor_requirement(
     case: Case, results: Results, units: Presentation
 ) -> Requirement:
@@ -335,7 +350,7 @@ def continuous_load_factor_requirement(
         c.paragraph,
         ("summary", "response"),
         f"{_limits(c)}, U_σ = {gust} TAS",
-        SHOWN,
+        _continuous_status(results),
     )
 
 
@@ -345,7 +360,7 @@ def continuous_tail_requirement(case: Case, results: Results, units: Presentatio
         continuous_paragraph(results),
         ("summary", "response"),
         f"Y_VT = {units.quantity('force', results.design.Y_vt_N)}",
-        SHOWN,
+        _continuous_status(results),
     )
 
 
@@ -369,7 +384,7 @@ def mission_requirement(case: Case, results: Results, units: Presentation) -> Re
         para,
         ("summary", "mission"),
         f"{_limits(c)}; Y_VT = {units.quantity('force', m.Y_vt_N)}",
-        SHOWN,
+        _continuous_status(results),
         ("P_1, b_1, P_2, b_2 are the case's input (the regulation's Figs. 1 and 2), not checked",),
     )
 

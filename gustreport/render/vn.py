@@ -6,6 +6,7 @@ Called from :func:`gustreport.render.report.report_context` by one line.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Mapping
 from typing import Any
 
@@ -53,7 +54,44 @@ def vn_view(
         "checks": _minimum_speed_rows(fe, units),
         "governing": _governing_rows(fe, units),
         "checked": bool(fe.minimum_speeds),
+        "speed_note": speed_note(results, units),
     }
+
+
+def speed_note(results: Results, units: Presentation = SI) -> str | None:
+    """Why the discrete-gust load at the flight's speed point differs from the V-n
+    section's at the same point: the flight condition's U_e is not the flight envelope's
+    design speed (the V-n tables are at the design speeds). None when they agree."""
+    fe, fl, d = results.flight_envelope, results.flight, results.discrete
+    if fe is None:
+        return None
+    point = fl.speed_point
+    design = next((s.V_eas_mps for s in fe.speeds if s.name == point), None)
+    if design is None or math.isclose(design, fl.equivalent_airspeed_mps, rel_tol=1e-9):
+        return None
+    name = f"V_{point[1:]}"
+    text = (
+        f"The tables and the figure of this section are at the flight envelope's design "
+        f"speeds, {name} = {units.quantity('airspeed', design, 5)} EAS; the flight "
+        f"condition of the summary and Table 2 is at U_e = "
+        f"{units.quantity('airspeed', fl.equivalent_airspeed_mps, 5)} EAS (the case's flight "
+        f"speed)."
+    )
+    line = next((g for g in fe.gust_lines if g.speed_point == point), None)
+    tail = next((t for t in fe.tail_loads if t.speed_point == point), None)
+    there, here = [], []
+    if line is not None and d.n_limit_pos is not None:
+        there.append(f"n = {fmt(d.n_limit_pos)}")
+        here.append(f"n = {fmt(line.n_pos)}")
+    if tail is not None and d.Y_vt_N is not None:
+        there.append(f"Y_VT = {units.quantity('force', d.Y_vt_N)}")
+        here.append(f"Y_VT = {units.quantity('force', tail.Y_vt_N)}")
+    if not there:
+        return text
+    return (
+        f"{text} The same discrete gust at {name} therefore gives {' and '.join(there)} "
+        f"at U_e, and {' and '.join(here)} at {name} here."
+    )
 
 
 def _weight_rows(fe: FlightEnvelopeResults, units: Presentation) -> list[tuple[str, str, str]]:

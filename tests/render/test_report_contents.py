@@ -365,7 +365,10 @@ def test_compliance_matrix_near_the_front(us, sample):
     assert page <= 2
     matrix = re.search(r'<table class="num-table compliance">(.*?)</table>', us["html"], re.S)[1]
     rows = re.findall(r"<tr><td>(.*?)</td>.*?<td class=\"status\">(.*?)</td></tr>", matrix, re.S)
-    assert [status.split("<")[0] for _, status in rows] == ["shown"] * 5
+    # App. G in a Part 23 report: shown as supplementary (the design envelope's two rows
+    # and the mission analysis), the discrete gust of 23.341(c) and 23.443 as required
+    supplementary = "shown, supplementary: not a requirement of the case&#39;s basis"
+    assert [status.split("<")[0] for _, status in rows] == ["shown"] * 2 + [supplementary] * 3
     assert "14 CFR 23.443(c)" in matrix and "14 CFR 25 App. G (c)" in matrix
     sample_matrix = re.search(
         r'<table class="num-table compliance">(.*?)</table>', sample["html"], re.S
