@@ -16,10 +16,13 @@ rest, and every character of a chart costs the PDF renderer a layout of its own.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
+import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
+from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator
 
 from gustreport.analysis import curves
 from gustreport.analysis.results import Results
@@ -28,15 +31,12 @@ from gustreport.charts.sizes import FIGURE_HEIGHT_IN
 from gustreport.charts.style import (
     H_N,
     H_Y,
-    K_G,
-    K_GT,
     N0_N,
     N0_VT,
     OKABE_ITO,
     PHI_G,
     PHI_N,
     PHI_Y,
-    U_SIGMA,
     Y_VT,
     chart_style,
     figure,
@@ -46,7 +46,7 @@ from gustreport.charts.style import (
 )
 from gustreport.charts.svg import figure_svg
 from gustreport.charts.tuned_gust import gradient_figure, history_figure
-from gustreport.charts.units import SI, Presentation
+from gustreport.charts.units import SI, Presentation, fmt
 from gustreport.charts.vn import vn_figure
 
 SPECTRUM_TITLES = {"von-karman": "von Kármán (Eq. 4)", "dryden": "Dryden"}
@@ -65,12 +65,12 @@ def spectra_figure(results: Results, units: Presentation = SI) -> Figure:
     gust, force = units.unit("gust_velocity"), units.unit("force")
 
     fig, axes = figure(
-        FIGURE_HEIGHT_IN["spectra"], 3, 1, sharex=True, left=0.72, right=1.75, hgap=0.28
+        FIGURE_HEIGHT_IN["spectra"], 3, 1, sharex=True, left=0.72, right=1.95, hgap=0.28
     )
     a0, a1, a2 = axes[:, 0]
     a0.loglog(omega, c.phi_g, color=OKABE_ITO[6], label=f"{PHI_G}, {SPECTRUM_TITLES[c.spectrum]}")
     knee_text = "U/(1.339 L)" if c.spectrum == "von-karman" else "U/L"
-    a0.axvline(knee, color="0.4", ls=":", lw=0.9, label=f"{knee_text} = {knee:.3g}")
+    a0.axvline(knee, color="0.4", ls=":", lw=0.9, label=f"{knee_text} = {knee:.3g} rad/s")
     if c.reference is not None:  # a Dryden case: the von Kármán spectrum beside it
         a0.loglog(omega, c.reference.phi_g, color="0.45", ls="--", lw=0.9,
                   label=f"{PHI_G}, von Kármán (Eq. 4)")  # fmt: skip
@@ -93,15 +93,23 @@ def spectra_figure(results: Results, units: Presentation = SI) -> Figure:
         if phi_ref is not None:
             ax.loglog(omega, phi_ref * units.factor(kind), color="0.45", ls="--", lw=0.9,
                       label=f"{symbol}, von Kármán")  # fmt: skip
-        ax.axvline(w0, color="0.2", ls="--", lw=0.9, label=f"ω₀ = {w0:.3g}")
+        ax.axvline(w0, color="0.2", ls="--", lw=0.9, label=f"ω₀ = {w0:.3g} rad/s")
         if bmax is not None:
-            ax.axvline(bmax * w0, color="0.2", ls=":", lw=0.9, label=f"βₘₐₓ ω₀ = {bmax * w0:.3g}")
+            ax.axvline(bmax * w0, color="0.2", ls=":", lw=0.9,
+                       label=f"βₘₐₓ ω₀ = {bmax * w0:.3g} rad/s")  # fmt: skip
         ax.set_ylabel(f"{symbol} [{unit}]")
-        ax.set_ylim(phi.max() * 1e-6, phi.max() * 3)
+        shown = phi if phi_ref is None else np.concatenate([phi, phi_ref * units.factor(kind)])
+        ax.set_ylim(_floor(shown), shown.max() * 3)
         ax.set_title(name)
-        legend_right(ax, title="[rad/s]")
+        legend_right(ax)
     a2.set_xlabel("ω [rad/s]")
     return fig
+
+
+def _floor(phi) -> float:
+    """The lower limit of a response PSD's axis: the curve's least value over the plotted
+    ω (the whole curve stays inside the axes), rounded down to a decade."""
+    return 10.0 ** math.floor(math.log10(float(phi[phi > 0].min())))
 
 
 @styled
@@ -201,7 +209,7 @@ def n0_beta_max_figure(results: Results, units: Presentation = SI) -> Figure:
     """N0 of both planes against the R_6 truncation β_max (R_2, R_4 to infinity)."""
     c = curves.n0_curves(results)
     bmax, limits = c.beta_max, c.beta_max_grid
-    fig, axes = figure(FIGURE_HEIGHT_IN["n0_beta_max"], left=0.5, right=1.95, top=0.26)
+    fig, axes = figure(FIGURE_HEIGHT_IN["n0_beta_max"], left=0.5, right=2.05, top=0.26)
     ax = axes[0, 0]
     for plane, color, ls, symbol in (
         ("longitudinal", OKABE_ITO[0], "-", N0_N),
@@ -211,16 +219,17 @@ def n0_beta_max_figure(results: Results, units: Presentation = SI) -> Figure:
         ax.semilogx(limits, c.N0_per_s[plane], color=color, ls=ls, label=symbol)
         if bmax is not None:
             ax.plot([bmax], [p.N0_per_s], "o", color=color, ms=4, ls="none",
-                    label=f"at βₘₐₓ: {p.N0_per_s:.3g}")  # fmt: skip
-        if p.N0_untruncated_per_s is not None:
-            ax.axhline(p.N0_untruncated_per_s, color=color, ls=":", lw=0.8,
-                       label=f"untruncated: {p.N0_untruncated_per_s:.3g}")  # fmt: skip
+                    label=f"at βₘₐₓ: {p.N0_per_s:.3g} 1/s")  # fmt: skip
+        if p.N0_untruncated_per_s is not None:  # a mark outside the right edge
+            ax.plot([1.025], [p.N0_untruncated_per_s], "<", color=color, ms=5, ls="none",
+                    transform=ax.get_yaxis_transform(), clip_on=False,
+                    label=f"untruncated: {p.N0_untruncated_per_s:.3g} 1/s")  # fmt: skip
     if bmax is not None:
         ax.axvline(bmax, color="0.2", ls=":", lw=0.9, label=f"βₘₐₓ = {bmax:g}")
     ax.set_xlabel("βₘₐₓ, truncation of Rᵦ₆ [–]")
     ax.set_ylabel("N₀ [1/s]")
     ax.set_ylim(0, ax.get_ylim()[1] * 1.05)
-    legend_right(ax, title="[1/s]")
+    legend_right(ax, x=1.06)
     return fig
 
 
@@ -233,58 +242,76 @@ OPERATING_POINT_SK0 = 40
 at print size, the curves being smooth in log-log (drawn at 200 dpi, no grey level
 differs by more than 25 of 255 from 80 points); every point costs the PDF renderer too."""
 
-PLANE_STYLES = {"longitudinal": ("-", "o"), "lateral": ("--", "s")}
+PLANE_ROWS = {"longitudinal": ("lon.", "o"), "lateral": ("lat.", "s")}
+"""Each plane's row of the operating-point chart: its short name and its point's marker."""
+
+CASE_CURVE = {"color": "black", "ls": (0, (3, 3)), "lw": 0.9}
+"""The curve through a plane's exact ζ: black dashes over the family (whose lines are
+wider), so that the family curve of the nearest ζ shows between and beside the dashes."""
+
+R6_COMPENSATION = 2 / 3
+"""R_β6 is drawn times (s k0)^(2/3): the von Kármán tail, Φ ∝ (L ω/U)^(-5/3) (Eq. 4),
+makes every R fall as (s k0)^(-2/3) at large s k0, so that R_β6's ζ family (spread by a
+factor 1.6 for ζ = 0.05-0.5) is a thin band across three decades; the product is nearly
+flat in s k0 and the family spreads over the panel."""
+
+R6_TICKS = (0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000)
 
 
 @styled
 def operating_point_figure(results: Results, units: Presentation = SI) -> Figure:
-    """The case's two operating points on regenerated Figs. 1-3, one panel per R_β2,
-    R_β4, R_β6 against s k0, as the paper's charts.
+    """The case's two operating points on regenerated Figs. 1-3, one row per plane
+    (longitudinal, lateral), one column per R_β2, R_β4, R_β6 against s k0.
 
-    Each panel holds the ζ family of the paper's charts at each plane's a k0 (colour: ζ;
-    solid: longitudinal, dashed: lateral), the curves through the planes' exact ζ in
-    black, and the operating points (circle, square); their values are in the titles.
+    Each panel holds the ζ family of the paper's charts at the plane's a k0 (colour: ζ),
+    the curve through the plane's exact ζ (black dashes) and the operating point (circle,
+    square); its value, as the tables print it, is in the panel's title. R_β6 is drawn
+    times (s k0)^(2/3) (:data:`R6_COMPENSATION`).
     """
     bmax = results.model.beta_max if results.model is not None else None
+    height, top, bottom, hgap = FIGURE_HEIGHT_IN["operating_point"], 0.24, 1.08, 0.38
     fig, axes = figure(
-        FIGURE_HEIGHT_IN["operating_point"],
-        1,
-        3,
-        sharex=True,
-        left=0.5,
-        wgap=0.5,
-        bottom=1.25,
-        top=0.42,
-    )
+        height, 2, 3, sharex=True, left=0.62, right=0.42, wgap=0.5, hgap=hgap, bottom=bottom,
+        top=top,
+    )  # fmt: skip
     points = curves.operating_points(results, points=OPERATING_POINT_SK0)
-    for col in range(3):
-        ax = axes[0, col]
-        j = points[0].families[col].j
-        values = []
-        for point in points:
-            family = point.families[col]
-            ls, marker = PLANE_STYLES[point.plane]
+    for row, point in enumerate(points):
+        short, marker = PLANE_ROWS[point.plane]
+        for col, family in enumerate(point.families):
+            ax, j = axes[row, col], family.j
+            scale = family.sk0**R6_COMPENSATION if j == 3 else 1.0
             for iz in range(len(family.zeta_values)):
-                ax.loglog(family.sk0, family.R[0, iz], color=OKABE_ITO[iz % 7], ls=ls, lw=0.9)
-            ax.loglog(family.sk0, point.exact[:, j], color="black", ls=ls, lw=1.3)
+                ax.loglog(family.sk0, family.R[0, iz] * scale, color=OKABE_ITO[iz % 7], lw=1.3)
+            ax.loglog(family.sk0, point.exact[:, j] * scale, **CASE_CURVE)
             value = point.values[col]
-            ax.plot([point.sk0], [value], marker, mfc="white", mec="black", mew=1.2, ms=5.5)
-            values.append(f"{value:.3g}")
-        ax.set_xlim(family.sk0[0], family.sk0[-1])
-        ax.set_title(f"{INTEGRAL_NAMES[j]}: {values[0]}, {values[1]}")
+            at = point.sk0**R6_COMPENSATION if j == 3 else 1.0
+            ax.plot([point.sk0], [value * at], marker, mfc="white", mec="black", mew=1.2, ms=5.5)
+            ax.set_xlim(family.sk0[0], family.sk0[-1])
+            if j == 3:  # about one decade: 1-2-5 ticks
+                ax.yaxis.set_major_locator(FixedLocator(R6_TICKS))
+                ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _pos: f"{v:g}"))
+                ax.yaxis.set_minor_locator(NullLocator())
+            ax.set_title(f"{INTEGRAL_NAMES[j]}, {short}: {fmt(value)}")
+        axes[row, 0].set_ylabel(f"{point.plane}: R [–]")
+    for ax in axes[1, :]:
         ax.set_xlabel("s k₀ [–]")
-    axes[0, 0].set_ylabel("response integral [–]")
+    r6 = axes[0, 2].yaxis
+    r6.set_label_position("right")
+    r6.set_label_text(f"{INTEGRAL_NAMES[3]} · ∛(s k₀)² [–], {r6_note(bmax)}")
+    row_in = (height - top - bottom - hgap) / 2
+    r6.set_label_coords(1.06, -hgap / 2 / row_in)  # centred on both rows
     zetas = points[0].families[0].zeta_values
     handles = [
-        Line2D([], [], color=OKABE_ITO[i % 7], label=f"ζ = {z:g}") for i, z in enumerate(zetas)
+        Line2D([], [], color=OKABE_ITO[i % 7], lw=1.3, label=f"ζ = {z:g}")
+        for i, z in enumerate(zetas)
     ]
-    handles.append(Line2D([], [], color="black", lw=1.3, label="case's ζ"))
+    handles.append(Line2D([], [], **CASE_CURVE, label="the plane's exact ζ"))
     for p in points:
-        ls, marker = PLANE_STYLES[p.plane]
-        label = f"{p.plane}, a k₀ = {p.ak0:.3g}, ζ = {p.zeta:.3g}"
-        handles.append(Line2D([], [], color="0.3", ls=ls, marker=marker, mfc="white",
-                              mec="black", label=label))  # fmt: skip
-    figure_legend_below(fig, handles, ncols=3, title=r6_note(bmax))
+        _, marker = PLANE_ROWS[p.plane]
+        label = f"{p.plane}: a k₀ = {fmt(p.ak0)}, ζ = {fmt(p.zeta)}"
+        handles.append(Line2D([], [], ls="none", marker=marker, mfc="white", mec="black",
+                              mew=1.2, ms=5.5, label=label))  # fmt: skip
+    figure_legend_below(fig, handles, ncols=3)
     return fig
 
 
@@ -305,9 +332,11 @@ def design_values_figure(results: Results, units: Presentation = SI) -> Figure:
     """Bars of Δn [g] and Y_VT: continuous (Ā·U_σ) beside discrete (K_g formula), and
     the mission analysis when the case has one."""
     cont, disc, mission = results.design, results.discrete, results.mission
+    # Each bar by its statistic only: its formula is the caption's (a tick label naming
+    # K_g and K_gt under both panels repeated it, and held for one panel each).
     bars = [
-        (f"continuous\nĀ·{U_SIGMA}, rms", cont.delta_n, cont.Y_vt_N),
-        (f"discrete\n{K_G}, {K_GT}, peak", disc.delta_n, disc.Y_vt_N),
+        ("continuous\n(rms based)", cont.delta_n, cont.Y_vt_N),
+        ("discrete\n(peak)", disc.delta_n, disc.Y_vt_N),
     ]
     if mission is not None:
         bars.append(("mission\nanalysis", mission.delta_n, mission.Y_vt_N))

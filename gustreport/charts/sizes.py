@@ -9,7 +9,7 @@ FIG_WIDTH_IN = 6.7
 
 FIGURE_HEIGHT_IN = {
     "design_values": 2.4,
-    "operating_point": 3.3,
+    "operating_point": 4.5,
     "spectra": 4.7,
     "frequency_response": 3.0,
     "cumulative": 3.0,

@@ -154,7 +154,8 @@ def finish(fig: Figure) -> Figure:
         # costs the PDF renderer a clip path per line.
         ax.tick_params(which="both", grid_clip_on=False)
         for axis in (ax.xaxis, ax.yaxis):
-            if axis.get_scale() == "log":
+            # A log axis keeps ticks a chart chose itself (FixedLocator).
+            if axis.get_scale() == "log" and isinstance(axis.get_major_locator(), LogLocator):
                 axis.set_major_locator(LogLocator(base=10.0, numticks=12))
                 axis.set_major_formatter(FuncFormatter(_power_of_ten))
                 axis.set_minor_locator(NullLocator())
@@ -167,10 +168,11 @@ def finish(fig: Figure) -> Figure:
 # --------------------------------------------------------------------------------------
 
 
-def legend_right(ax: Any, **kw: Any) -> Legend:
-    """A legend beside the axes, to the right of its plotting area: it never covers a
-    curve (the figure's right margin must leave room for it)."""
-    return ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), **kw)
+def legend_right(ax: Any, x: float = 1.02, **kw: Any) -> Legend:
+    """A legend beside the axes, to the right of its plotting area (its left edge at
+    ``x`` in axes coordinates): it never covers a curve (the figure's right margin must
+    leave room for it)."""
+    return ax.legend(loc="upper left", bbox_to_anchor=(x, 1.0), **kw)
 
 
 def legend_below(ax: Any, offset_in: float = 0.42, **kw: Any) -> Legend:

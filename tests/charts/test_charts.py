@@ -177,8 +177,8 @@ def test_charts_of_untruncated_and_unattenuated_cases(tmp_path, old, new, expect
     svgs = charts.report_figures(results)
     assert len(svgs) == 6
     titles = [ax.get_title() for ax in charts.cumulative_figure(results).axes]
-    legends = [lg.get_title().get_text() for lg in charts.operating_point_figure(results).legends]
-    assert any(expect in t for t in titles + legends)
+    labels = [ax.get_ylabel() for ax in charts.operating_point_figure(results).axes]
+    assert any(expect in t for t in titles + labels)
 
 
 def test_standalone_svg_declares_its_namespace(results) -> None:
