@@ -32,9 +32,19 @@ WORD = re.compile(
 )
 
 
+BLOCK_TITLE = re.compile(r"<(h[2-4]|caption|figcaption)\b[^>]*>(.*?)</\1>", re.S)
+
+
+def _block_titles(html: str) -> list[str]:
+    """The first words of each heading and caption of the page: the start of a block."""
+    texts = (re.sub(r"<[^>]+>", "", m.group(2)) for m in BLOCK_TITLE.finditer(html))
+    return [" ".join(t.split()[:4]) for t in texts if t.split()]
+
+
 @pytest.fixture(scope="module")
 def pages(tmp_path_factory: pytest.TempPathFactory) -> dict[str, list[list[tuple]]]:
-    """Each case's pages, each a list of words (x0, y0, x1, y1, text) in points."""
+    """Each case's pages, each a list of words (x0, y0, x1, y1, text) in points; the first
+    words of the report's headings and captions under ``(name, "titles")``."""
     exe = need_tool("pdftotext", "poppler-utils")
     saved = os.environ.get("SOURCE_DATE_EPOCH")
     os.environ["SOURCE_DATE_EPOCH"] = "1765000000"
@@ -51,6 +61,8 @@ def pages(tmp_path_factory: pytest.TempPathFactory) -> dict[str, list[list[tuple
                 [(*map(float, m.groups()[:4]), m.group(5)) for m in WORD.finditer(page)]
                 for page in boxes.split("<page ")[1:]
             ]
+            html = (run.folder / "report.html").read_text(encoding="utf-8")
+            found[(name, "titles")] = _block_titles(html)
         return found
     finally:
         if saved is None:
@@ -106,15 +118,19 @@ def _section(words: list[tuple]) -> str:
 
 @pytest.mark.parametrize("name", CASES)
 def test_no_continuation_page_nearly_empty(pages, name: str) -> None:
-    """A page that continues a section is at least a third full: no page of a few
-    orphan rows or of one small figure."""
+    """A page that continues a section is at least a third full, unless it begins a block
+    of its own (a heading or a table's or figure's caption: a short table kept whole):
+    no page of a few orphan rows."""
     height = PAGE_HEIGHT - TOP - BOTTOM
+    titles = pages[(name, "titles")]
     for number in range(3, len(pages[name]) + 1):
         words = pages[name][number - 1]
         if _section(words) != _section(pages[name][number - 2]):
             continue
-        filled = (max(w[3] for w in _body(words)) - TOP) / height
-        assert filled >= 1 / 3, (number, _section(words), round(filled, 2))
+        body = sorted(_body(words), key=lambda w: (round(w[1]), w[0]))
+        first = " ".join(w[4] for w in body[:4])
+        filled = (max(w[3] for w in body) - TOP) / height
+        assert filled >= 1 / 3 or first in titles, (number, _section(words), round(filled, 2))
 
 
 @pytest.mark.parametrize("name", CASES)
