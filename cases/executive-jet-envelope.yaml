@@ -1,15 +1,19 @@
 schema: gustreport/case/v1
 id: executive-jet-envelope
 title: Executive jet of the paper (Table 1) over an envelope, with the tuned gust of 25.341(a)
-notes: |
-  The airplane of cases/paper-sample.yaml (the paper's Table 1, the same assumed vertical
-  tail geometry) evaluated over an envelope of altitudes, design speeds, masses and c.g.
-  positions, with the tuned discrete gust of 14 CFR 25.341(a) beside the Pratt K_g gust
-  and continuous turbulence at every condition. The single condition is the paper's.
-  ILLUSTRATIVE data, not a certified data set: the design weights (for F_g), Z_mo, the
-  envelope speeds (V_C = 350 kt EAS is the paper's condition: 244 m/s at 6100 m) and the
-  forward/aft c.g. derivatives are representative estimates for the class. The 2-DOF
-  model has no compressibility: the derivatives are the paper's at every speed.
+notes: >
+  The airplane of the paper's sample case (the paper's Table 1, with the same assumed
+  vertical-tail geometry) evaluated over an envelope of altitudes, design speeds, masses
+  and centre-of-gravity positions, with the tuned discrete gust of 14 CFR 25.341(a)
+  beside the Pratt discrete gust and continuous turbulence at every condition. The
+  single condition is the paper's.
+
+  Illustrative data, not a certified data set: the design weights (for the flight
+  profile alleviation factor), the maximum operating altitude, the envelope speeds (the
+  design cruising speed of 350 kt EAS is the paper's condition: 244 m/s true airspeed at
+  6100 m) and the derivatives at the forward and aft centre of gravity are
+  representative estimates for the class. The two-degree-of-freedom model has no
+  compressibility: the derivatives are the paper's at every speed.
 aircraft:
   mass: 7880 kg
   wing_area: 31.8 m^2

@@ -1,17 +1,20 @@
 schema: gustreport/case/v1
 id: light-twin-dive
-title: Six-seat light twin at V_D, 12,000 ft ISA (mixed units)
-notes: |
-  Representative six-seat piston twin (Baron class) at design dive speed, maximum
+title: Six-seat light twin at the design dive speed, 12,000 ft ISA (mixed units)
+notes: >
+  Representative six-seat piston twin (Baron class) at the design dive speed, maximum
   take-off weight, mid centre of gravity. Values are representative estimates for the
-  class, not a certified data set; yaw radius of gyration taken from the inertia.
-  Speed given in km/h, geometry in feet, inertias in kg*m^2.
+  class, not a certified data set; the yaw radius of gyration is taken from the inertia.
+  Speed given in km/h, geometry in feet, inertias in kg·m².
+
   Category normal: a six-seat twin of 5,500 lb (2495 kg) fits the normal category (14 CFR
   23.3(a): at most nine passenger seats and 12,500 lb), where the Baron class is
   type-certificated. As a multiengine airplane it could also be certificated as a
-  commuter (23.3(d)), which would add the 66 fps gust at V_B (23.333(c)(1)(iii)) and the
-  tail gusts at V_B, V_D and V_F (23.443(b)). So here the tail gust at V_D and, in the
-  envelope, the V_B gust are "not required for this category".
+  commuter (23.3(d)), which would add the 66 ft/s gust at the design speed for maximum
+  gust intensity (23.333(c)(1)(iii)) and the tail gusts at that speed, the design dive
+  speed and the design flap speed (23.443(b)). So here the tail gust at the design dive
+  speed and, in the envelope, the gust at the design speed for maximum gust intensity
+  are "not required for this category".
 aircraft:
   mass: 2495 kg
   wing_area: 199.2 ft^2

@@ -1,12 +1,15 @@
 schema: gustreport/case/v1
 id: paper-sample
 title: Executive jet of the paper's sample calculations (Table 1)
-notes: |
-  Table 1 of the source paper, untangled as in docs/method.md. The "W = 26000 N" cell
-  does not fit m = 7880 kg, so the mass is used. The paper gives no vertical-tail
-  area, chord or lift-curve slope: the vertical_tail geometry below is ASSUMED, for the
-  discrete tail-load comparison only. C_yr = 0.394, (C_nbeta)_VT and (C_nr)_VT of
-  Table 1 are not used by the two-degree-of-freedom method.
+notes: >
+  Table 1 of the source paper, read as the report's section "Method and assumptions"
+  explains. The cell "W = 26000 N" does not fit m = 7880 kg, so the mass is used. The
+  paper gives no vertical-tail area, chord or lift-curve slope: the vertical-tail
+  geometry of this case is assumed, for the discrete tail-load comparison only. Three
+  derivatives of Table 1 are not used by the two-degree-of-freedom method: the
+  side-force derivative due to yaw rate (0.394) and the vertical tail's shares of the
+  yawing-moment derivatives Cₙᵦ and Cₙᵣ.
+
   Category transport: m = 7880 kg (17,370 lb) is above the 12,500 lb of the normal,
   utility and acrobatic categories (14 CFR 23.3(a)-(c)); the commuter category of
   23.3(d) (multiengine, up to 19,000 lb) was created only by Amdt. 23-34 in 1987; and the

@@ -1,17 +1,18 @@
 schema: gustreport/case/v1
 id: utility-single-us
-title: Four-seat utility single at V_C, 5,000 ft ISA (US units)
-notes: |
+title: Four-seat utility single at the design cruising speed, 5,000 ft ISA (US units)
+notes: >
   Representative high-wing four-seat single (Cessna 182 class), cruise configuration,
   maximum weight. Mass, geometry, inertias and stability derivatives are of the order
   published for this class in airplane flight-dynamics textbooks; they are not a
   certified data set. Vertical-tail geometry estimated from three-view drawings. The
   attenuation factor a = 0.8 is the paper's value, not fitted for this planform.
+
   Category normal: "utility" in the title is the kind of airplane, not its certification
   category; a four-seat single of 2,950 lb is within the normal category (14 CFR
   23.3(a)), where this class is type-certificated. (The utility category would raise the
   positive manoeuvring load factor from 3.8 to 4.4, 23.337(a); the gusts of 23.333(c) are
-  the same for both.) The flight_envelope data (stall speeds, design speeds) are
+  the same for both.) The data of the V-n diagram (stall speeds, design speeds) are
   representative of the class, not a certified data set.
 aircraft:
   weight: 2950 lbf

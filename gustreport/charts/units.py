@@ -26,11 +26,15 @@ MODES = ("SI", "US", "both")
 _SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 
 
-def fmt(value: Any, digits: int = 4) -> str:
+def fmt(value: Any, digits: int = 4, trim: bool = False) -> str:
     """A number with ``digits`` significant digits, Unicode minus and ×10ⁿ; text as is.
+    ``trim``: without trailing zeros, for a value as a case file gives it (0.8, not
+    0.800000: a given number has the digits it was written with).
 
     >>> fmt(0.080797), fmt(-1323.48), fmt(1.5e-7), fmt(None), fmt(20093.4, 6)
     ('0.08080', '−1323', '1.500 × 10⁻⁷', '—', '20093.4')
+    >>> fmt(0.8, 6, trim=True), fmt(10.0, 6, True), fmt(2e-5, 6, True), fmt(77.68111, 6, True)
+    ('0.8', '10', '2 × 10⁻⁵', '77.6811')
     """
     if value is None:
         return "—"
@@ -44,11 +48,16 @@ def fmt(value: Any, digits: int = 4) -> str:
     exponent = math.floor(math.log10(abs(x)))
     if -4 <= exponent < max(digits, 6):
         decimals = max(digits - 1 - exponent, 0)
-        text = f"{x:.{decimals}f}"
+        text = _trimmed(f"{x:.{decimals}f}", trim)
     else:
         mantissa, exp = f"{x:.{digits - 1}e}".split("e")
-        text = f"{mantissa} × 10{str(int(exp)).translate(_SUPERSCRIPT)}"
+        text = f"{_trimmed(mantissa, trim)} × 10{str(int(exp)).translate(_SUPERSCRIPT)}"
     return text.replace("-", "−", 1) if text.startswith("-") else text
+
+
+def _trimmed(digits: str, trim: bool) -> str:
+    """``'0.800000'`` → ``'0.8'`` and ``'10.0000'`` → ``'10'`` when ``trim``."""
+    return digits.rstrip("0").rstrip(".") if trim and "." in digits else digits
 
 
 @dataclass(frozen=True)
@@ -155,25 +164,28 @@ class Presentation:
         """The value in the primary system."""
         return si_value * self.factor(kind)
 
-    def number(self, kind: str, si_value: float | None, digits: int = 4) -> str:
+    def number(self, kind: str, si_value: float | None, digits: int = 4, trim: bool = False) -> str:
         """The number alone, for a table with the unit in its own column:
-        ``'140.0'``, or ``'72.02 (140.0)'`` in a ``both`` report."""
+        ``'140.0'``, or ``'72.02 (140.0)'`` in a ``both`` report (``trim``: see :func:`fmt`)."""
         if si_value is None:
             return fmt(None)
         if self.mode == "both":
-            return f"{fmt(si_value, digits)} ({fmt(si_value * us_factor(kind), digits)})"
-        return fmt(self.convert(kind, si_value), digits)
+            us = si_value * us_factor(kind)
+            return f"{fmt(si_value, digits, trim)} ({fmt(us, digits, trim)})"
+        return fmt(self.convert(kind, si_value), digits, trim)
 
-    def quantity(self, kind: str, si_value: float | None, digits: int = 4) -> str:
+    def quantity(
+        self, kind: str, si_value: float | None, digits: int = 4, trim: bool = False
+    ) -> str:
         """Number and unit, for running text: ``'140.0 kt'`` or
-        ``'72.02 m/s (140.0 kt)'``."""
+        ``'72.02 m/s (140.0 kt)'`` (``trim``: see :func:`fmt`)."""
         if si_value is None:
             return fmt(None)
         k = KINDS[kind]
         if self.mode == "both":
             us = si_value * us_factor(kind)
-            return f"{fmt(si_value, digits)} {k.si} ({fmt(us, digits)} {k.us})"
-        return f"{fmt(self.convert(kind, si_value), digits)} {self.unit(kind)}"
+            return f"{fmt(si_value, digits, trim)} {k.si} ({fmt(us, digits, trim)} {k.us})"
+        return f"{fmt(self.convert(kind, si_value), digits, trim)} {self.unit(kind)}"
 
     @property
     def description(self) -> str:

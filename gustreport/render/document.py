@@ -66,8 +66,11 @@ def report_datetime(environ: Mapping[str, str] | None = None) -> dt.datetime:
 # Number formatting (plain text: the template escapes it like everything else)
 # --------------------------------------------------------------------------------------
 
-_SUB = re.compile(r"_((?:[^\W_]|\u0307)+)")  # letters (Greek, ẇ), digits, a combining dot
+# A subscript: letters (Greek, ẇ), digits, a combining dot, and a ``,max``/``,min`` of its
+# own (C_N,max, V_C,min); a superscript digit after it squares the symbol (C_2² is C₂ squared).
+_SUB = re.compile(r"_((?:(?![¹²³])[^\W_]|\u0307)+(?:,(?:max|min)\b)?)")
 _SUP = re.compile(r"\^(\([^)]*\)|½|[0-9]+)")
+_SPEED = re.compile(r"\bV([ABCDF])\b")  # a design speed written VC: V_C
 _ZERO = re.compile(r"(?<=[ωkN])0(?![.\d])")
 
 
@@ -78,8 +81,11 @@ def sym(text: Any) -> Markup:
 
     >>> str(sym("N0_n = (ω0/2π) [R_β6]^½ <x>"))
     'N<sub>0n</sub> = (ω<sub>0</sub>/2π) [R<sub>β6</sub>]<sup>½</sup> &lt;x&gt;'
+    >>> str(sym("C_2² + C_N,max, VC")), str(sym("V_C,min >= 1.25 V_C"))
+    ('C<sub>2</sub>² + C<sub>N,max</sub>, V<sub>C</sub>', 'V<sub>C,min</sub> ≥ 1.25 V<sub>C</sub>')
     """
-    out = str(markupsafe.escape(str(text))).replace("N0_", "N_0")
+    plain = str(text).replace(">=", "≥").replace("<=", "≤")
+    out = str(markupsafe.escape(_SPEED.sub(r"V_\1", plain))).replace("N0_", "N_0")
     out = _SUB.sub(lambda m: f"<sub>{m[1]}</sub>", out)
     out = _SUP.sub(lambda m: f"<sup>{m[1].removeprefix('(').removesuffix(')')}</sup>", out)
     return Markup(_ZERO.sub("<sub>0</sub>", out))
@@ -118,6 +124,9 @@ _MESSAGE_WORDS = (
     (re.compile(r"\bzeta\b"), "ζ"),
     (re.compile(r"\bU_sigma\b"), "U_σ"),
     (re.compile(r"\bbeta_max\b"), "β_max"),
+    # the regulation's abbreviations in the report's unit symbols (Presentation's)
+    (re.compile(r"\bfps\b"), "ft/s"),
+    (re.compile(r"\bpsf\b"), "lbf/ft²"),
 )
 
 

@@ -17,7 +17,7 @@ import numpy as np
 from gustreport.analysis import curves
 from gustreport.analysis.results import Results
 from gustreport.case import Case
-from gustreport.charts.units import Presentation
+from gustreport.charts.units import Presentation, fmt
 from gustreport.render.summary import continuous_paragraph, criteria, paragraph
 
 
@@ -132,6 +132,15 @@ def _spectra(case: Case, results: Results, units: Presentation) -> FigureText:
     return FigureText(caption, alt)
 
 
+def _peak_words(beta: np.ndarray, gain: np.ndarray) -> str:
+    """Where a squared gain is highest: a resonant peak at β ≈ x, or none (a heavily
+    damped mode's gain falls from its low-frequency level)."""
+    i = int(np.argmax(gain))
+    if i == 0 or gain[i] < 1.05 * gain[0]:
+        return "no resonant peak (the gain falls from its low-frequency level)"
+    return f"a peak at β ≈ {fmt(float(beta[i]), 2)}"
+
+
 def _frequency_response(case: Case, results: Results, units: Presentation) -> FigureText:
     bmax = results.model.beta_max if results.model is not None else None
     caption = (
@@ -140,24 +149,68 @@ def _frequency_response(case: Case, results: Results, units: Presentation) -> Fi
         "and without it (quasi-steady, dashed); β = 1 dash-dotted"
         + (f", β_max = {bmax:g} dotted." if bmax is not None else ".")
     )
+    c = curves.frequency_response_curves(results)
+    peaks = {plane: _peak_words(c.beta, g.attenuated) for plane, g in c.planes.items()}
     alt = (
         "Two log-log panels of the squared gain against the frequency ratio from 0.01 to "
-        "100 or more: normal load factor (left) and vertical-tail side load (right). Each "
-        "rises to a peak near the mode's natural frequency, β = 1; with the attenuation "
-        "the gain then falls, without it (dashed) it stays at its high-frequency level. "
+        "100 or more: normal load factor (left) and vertical-tail side load (right). "
+        f"With the attenuation the normal load factor has {peaks['longitudinal']} and the "
+        f"tail load {peaks['lateral']}; the gain then falls, without the attenuation "
+        "(dashed) it stays at its high-frequency level. "
         f"Attenuation parameters a k0: longitudinal {_n(results.longitudinal.ak0)}, "
         f"lateral {_n(results.lateral.ak0)}."
     )
     return FigureText(caption, alt)
 
 
+FRACTION = 0.9
+"""The share of an integral the Figure 5 texts locate (where 90 % of it is reached)."""
+
+
+def beta_reaching(beta: np.ndarray, fraction: np.ndarray, share: float = FRACTION) -> float:
+    """The smallest β at which a cumulative fraction reaches ``share`` (log-linear between
+    grid points); infinity when it never does on the grid."""
+    above = np.flatnonzero(fraction >= share)
+    if above.size == 0:
+        return float("inf")
+    i = int(above[0])
+    if i == 0:
+        return float(beta[0])
+    lo, hi = np.log(beta[i - 1]), np.log(beta[i])
+    t = (share - fraction[i - 1]) / (fraction[i] - fraction[i - 1])
+    return float(np.exp(lo + t * (hi - lo)))
+
+
+def _beta_text(b: float) -> str:
+    """``'β ≈ 170'``: two significant digits, as read off the chart."""
+    return f"β ≈ {fmt(float(f'{b:.2g}'), 2)}" if np.isfinite(b) else "beyond the chart"
+
+
 def _cumulative(case: Case, results: Results, units: Presentation) -> FigureText:
     planes = curves.cumulative_curves(results)
+    pct = f"{100 * FRACTION:.0f} %"
+    bmax = results.model.beta_max if results.model is not None else None
+    variance, numerator, late = [], [], []
+    for plane in ("longitudinal", "lateral"):
+        c = planes[plane]
+        at_one = float(np.interp(0.0, np.log(c.beta), c.variance_fraction))
+        variance.append(
+            f"{_beta_text(beta_reaching(c.beta, c.variance_fraction))} ({plane}; "
+            f"{100 * at_one:.0f} % at β = 1)"
+        )
+        b = beta_reaching(c.beta, c.numerator_fraction)
+        numerator.append(_beta_text(b))
+        late.append(bmax is None or b > bmax)
+    consequence = (
+        "so N0 depends on the truncation β_max" if any(late)
+        else f"so N0 hardly depends on the truncation β_max = {bmax:g}"
+    )  # fmt: skip
     caption = (
         "Where the response comes from: partial integrals from 0 to β of Ā² (R_β4 + e R_β2, "
         "solid) and of the numerator of N0² (R_β6 + e R_β4, dashed), each divided by its "
-        "value to infinity; e = e_n or C_2². Ā² converges near β = 1; the N0² numerator "
-        "keeps growing beyond β = 1, so N0 depends on the truncation β_max."
+        f"value to infinity; e = e_n or C_2². Ā² reaches {pct} of its value at "
+        f"{' and '.join(variance)}; the N0² numerator at {' and '.join(numerator)} "
+        f"(longitudinal and lateral), {consequence}."
     )
     kept = []
     for plane in ("longitudinal", "lateral"):
@@ -167,8 +220,8 @@ def _cumulative(case: Case, results: Results, units: Presentation) -> FigureText
     alt = (
         "Two panels, fraction of each integral (0 to 1) against the upper limit β on a "
         "log axis, normal load factor (left) and vertical-tail side load (right). The "
-        "variance curve rises to 1 close to β = 1; the N0 numerator curve rises much "
-        "later."
+        f"variance curve reaches {pct} at {' and '.join(variance)}; the N0 numerator "
+        f"curve at {' and '.join(numerator)}."
     )
     if kept and results.model is not None and results.model.beta_max is not None:
         alt += (

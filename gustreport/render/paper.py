@@ -184,7 +184,7 @@ def paper_sample(case: Case, results: Results) -> dict | None:
             for name, printed, get in PUBLISHED]  # fmt: skip
     A = results.lateral.A_bar_N_per_mps
     remarks = [
-        f"Table 1 gives W = 26000 N, which does not fit m = 7880 kg (W = m g0 = "
+        f"Table 1 gives W = 26000 N, which does not fit m = 7880 kg (W = m g_0 = "
         f"{7880.0 * G0:.0f} N); the mass is used.",
         f"The paper's Ā_yVT = “369 N/m/sec” is the tail load per ft/s of gust velocity: "
         f"{fmt(A)} N/(m/s) × 0.3048 = {fmt(A * FT)} N/(ft/s), a slip of the paper's metric "

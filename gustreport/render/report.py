@@ -46,9 +46,9 @@ from gustreport.render.document import (
     environment,
     page_head,
     report_datetime,
-    unit_text,
 )
 from gustreport.render.figures import figure_texts
+from gustreport.render.inputs import input_row
 from gustreport.render.paper import paper_sample, references
 from gustreport.render.pdf import (
     YAML_MIME,
@@ -329,26 +329,7 @@ def input_kind(key: str, si_unit: str) -> str | None:
 
 
 def _inputs(case: Case, units: Presentation) -> list[dict]:
-    rows = []
-    for item in case.inputs:
-        si, kind = item.si, input_kind(item.key, item.si_unit)
-        number = isinstance(si, (int, float)) and not isinstance(si, bool)
-        if kind is not None and number:
-            value, unit, given = units.number(kind, float(si), 6), units.label(kind), True
-        elif number:
-            value, unit, given = fmt(si, 6), "–", False
-        else:
-            value, unit, given = ("—" if si is None else str(si)), "", False
-        rows.append(
-            {
-                "key": item.key,
-                # A quantity's unit is typeset (ft^2 as ft²); names and numbers as written.
-                "given": unit_text(item.given) if given else item.given,
-                "value": value,
-                "unit": unit,
-            }
-        )
-    return rows
+    return [input_row(item, input_kind(item.key, item.si_unit), units) for item in case.inputs]
 
 
 def _derived_inputs(case: Case, results: Results, units: Presentation) -> list[dict]:
@@ -363,7 +344,7 @@ def _derived_inputs(case: Case, results: Results, units: Presentation) -> list[d
         ("altitude (ISA pressure altitude)", "length", f.altitude_m, f.altitude_source),
         ("dynamic pressure q = ½ρU²", "pressure", f.dynamic_pressure_pa, "computed"),
         ("mass m", "mass", f.mass_kg, "given or W/g_0"),
-        ("weight W = m g_0", "weight", f.weight_N, f"g_0 = {q('acceleration', G0, 6)}"),
+        ("weight W = m g_0", "weight", f.weight_N, f"g_0 = {q('acceleration', G0, 6, trim=True)}"),
         ("scale of turbulence L", "length", case.turbulence.scale_m, "turbulence.scale"),
     ]  # fmt: skip
     if tail is not None:
@@ -376,7 +357,7 @@ def _derived_inputs(case: Case, results: Results, units: Presentation) -> list[d
             )
         )
     out = [
-        {"name": n, "value": units.number(k, v, 6), "unit": units.label(k), "source": s}
+        {"name": n, "value": units.number(k, v), "unit": units.label(k), "source": s}
         for n, k, v, s in rows
     ]
     out.insert(7, {"name": "speed point", "value": f.speed_point, "unit": "",
@@ -568,7 +549,7 @@ def report_context(
         "case_file": Path(case.source).name,
         "not_computed": NOT_COMPUTED,
         "speed_point": summary.speed_point,
-        "g0": units.quantity("acceleration", G0, 6),
+        "g0": units.quantity("acceleration", G0, 6, trim=True),
         "rho0": units.quantity("density", RHO0, 4),
     }
 

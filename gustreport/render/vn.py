@@ -59,15 +59,15 @@ def vn_view(
 def _weight_rows(fe: FlightEnvelopeResults, units: Presentation) -> list[tuple[str, str, str]]:
     """Weight, wing loading and the coefficients of the gust lines."""
     return [
-        ("mass (the case's)", units.number("mass", fe.mass_kg, 6), units.label("mass")),
+        ("mass (the case's)", units.number("mass", fe.mass_kg), units.label("mass")),
         (
             "wing loading W/S",
-            units.number("pressure", fe.wing_loading_pa, 6),
+            units.number("pressure", fe.wing_loading_pa),
             units.label("pressure"),
         ),
         (
             f"W of 23.337 / 25.337 ({fe.limit_weight_source})",
-            units.number("force", fe.limit_weight_N, 6),
+            units.number("force", fe.limit_weight_N),
             units.label("force"),
         ),
         (f"C_N,max ({fe.CN_max_source})", fmt(fe.CN_max), "–"),
@@ -98,7 +98,7 @@ def _load_factor_rows(lf: LoadFactorResults) -> list[tuple[str, str, str]]:
     return [
         ("positive limit manoeuvring load factor n_1", fmt(lf.positive), lf.positive_source),
         (
-            "negative limit manoeuvring load factor n_2 (to V_C)",
+            "negative limit manoeuvring load factor n_2 (to\u00a0V_C)",
             fmt(lf.negative),
             lf.negative_source,
         ),

@@ -309,7 +309,7 @@ def test_case_text_full_of_markup_is_escaped(
     text = SAMPLE.read_text(encoding="utf-8")
     evil_title = MARKUP_TITLE.replace("'", "''")
     text = re.sub(r"^title: .*$", f"title: '{evil_title}'", text, count=1, flags=re.M)
-    text = text.replace("notes: |\n", 'notes: |\n  </div><iframe src="http://x/"></iframe>\n', 1)
+    text = text.replace("notes: >\n", 'notes: >\n  </div><iframe src="http://x/"></iframe>\n', 1)
     path = tmp_path / "evil.yaml"
     path.write_text(text, encoding="utf-8")
     case = load_case(path)

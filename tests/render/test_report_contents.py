@@ -137,8 +137,9 @@ def test_without_document_control_every_page_says_uncontrolled_draft(sample):
 
 SI_UNITS = {"m", "m²", "kg", "N", "kg·m²", "kg/m³", "Pa", "m/s", "m/s EAS", "m/s TAS",
             "1/m", "1/(m·s)", "g/(m/s)", "N/(m/s)"}  # fmt: skip
-US_UNITS = {"ft", "ft²", "lb", "lbf", "slug·ft²", "slug/ft³", "lbf/ft²", "kt", "kt EAS", "ft/s",
-            "ft/s EAS", "ft/s TAS", "1/ft", "1/(ft·s)", "g/(ft/s)", "lbf/(ft/s)"}  # fmt: skip
+US_UNITS = {"ft", "ft²", "lb", "lbf", "slug·ft²", "slug/ft³", "lbf/ft²", "kt", "kt EAS", "kt TAS",
+            "ft/s", "ft/s EAS", "ft/s TAS", "1/ft", "1/(ft·s)", "g/(ft/s)",
+            "lbf/(ft/s)"}  # fmt: skip
 NEUTRAL = {"", "–", "g", "1/s", "rad/s", "1/rad"}  # 1/rad: C_Lα of the V-n diagram
 
 
@@ -199,30 +200,58 @@ _CASE_KEY = re.compile(rf"\b(?:{_TOP_KEYS})(?:\.[A-Za-z0-9_]+)+")
 _UNIT_PRODUCT = re.compile(r"\b(?:kg|m|N|lbf|lb|slug|ft|s)\s?\*\s?(?:m|ft|s|kg|slug)\b")
 
 
+_PROGRAM_NOTATION = (
+    r"[<>]=",  # ASCII for ≥, ≤
+    r"\b(?:psf|fps)\b",  # the regulation's abbreviations beside lbf/ft² and ft/s
+    r"(?<![\w.])\d+(?:\.\d+)?[eE][-+]?\d+\b",  # 2e-05: the report writes 2 × 10⁻⁵
+)
+
+
 def raw_markers(pages: list[str], case) -> list[str]:
     """What of the PDF text still reads like source: ``_`` and ``^`` outside case keys,
-    ``sqrt(``, ``*`` between units, ``U_sigma``. The case's own text (title, notes) is
-    shown as written and left out of the scan, as are its keys and file name."""
+    ``sqrt(``, ``*`` between units, ``U_sigma``, ``>=``, ``psf``/``fps``, ``2e-05``. The
+    case's own text (title, notes) is shown as written and left out of the scan, as are
+    its keys and file name (the shipped cases' texts are scanned on their own,
+    ``test_notation_case_texts.py``)."""
     text = " ".join(" ".join(pages).split())
     for exempt in (case.title, case.notes, case.id, Path(case.source).name):
         text = text.replace(" ".join(exempt.split()), " ")
     text = _CASE_KEY.sub(" ", text)
     found = []
-    for pattern in (r"\S*_\S*", r"\S*\^\S*", r"sqrt\(", r"U_sigma"):
+    for pattern in (r"\S*_\S*", r"\S*\^\S*", r"sqrt\(", r"U_sigma", *_PROGRAM_NOTATION):
         found += re.findall(pattern, text)
     found += _UNIT_PRODUCT.findall(text)
     return found
 
 
+_RAW_MARKUP = (
+    r"</sub>,(?:max|min)\b",  # C<sub>N</sub>,max: the whole N,max is the subscript
+    r"<sub>[^<]*[¹²³][^<]*</sub>",  # C<sub>2²</sub>: the square is not a subscript
+    # a design speed without its subscript (the case file's text, "as given", aside)
+    r"<t[dh](?! class=\"given\")[^>]*>V[ABCDF]</t[dh]>",
+)
+
+
+def raw_markup(html: str) -> list[str]:
+    """What the PDF text cannot show: a subscript that stops short (``C_N`` + ``,max`` on
+    the baseline), a square inside a subscript, a table cell ``VC`` for V_C."""
+    return [m for pattern in _RAW_MARKUP for m in re.findall(pattern, html)]
+
+
 def test_the_pdf_text_has_no_raw_markers(sample, us, twin):
     for run in (sample, us, twin):
         assert raw_markers(run["pages"], run["case"]) == [], run["case"].id
+        assert raw_markup(run["html"]) == [], run["case"].id
 
 
 def test_the_scan_finds_raw_markers(sample):
-    pages = [*sample["pages"], "Y_VT [kN] sqrt(I_zz/m) 1346 slug*ft^2 U_sigma"]
+    pages = [*sample["pages"], "Y_VT [kN] sqrt(I_zz/m) 1346 slug*ft^2 U_sigma",
+             "V_C >= 33, 25 fps, W/S in psf, rate 2e-05 per hour"]  # fmt: skip
     found = raw_markers(pages, sample["case"])
     assert {"Y_VT", "sqrt(", "U_sigma", "slug*ft"} <= set(found) | {f[:7] for f in found}
+    assert {">=", "fps", "psf", "2e-05"} <= set(found)
+    html = "<td>C<sub>N</sub>,max</td><td>C<sub>2²</sub></td><td>VC</td>"
+    assert len(raw_markup(sample["html"] + html)) == 3
 
 
 # --------------------------------------------------------------------------------------

@@ -149,7 +149,7 @@ def test_case_text_full_of_markup_is_escaped(tmp_path):
     evil = MARKUP_TITLE.replace("'", "''")
     text = SAMPLE.read_text(encoding="utf-8")
     text = re.sub(r"^title: .*$", f"title: '{evil}'", text, count=1, flags=re.M)
-    text = text.replace("notes: |\n", 'notes: |\n  </td><iframe src="http://x/"></iframe>\n', 1)
+    text = text.replace("notes: >\n", 'notes: >\n  </td><iframe src="http://x/"></iframe>\n', 1)
     text = text.replace("id: paper-sample", "id: my_case_2", 1)  # underscores of its own
     new = tmp_path / "evil.yaml"
     new.write_text(text, encoding="utf-8")
