@@ -73,10 +73,12 @@ def _operating_point(case: Case, results: Results, units: Presentation) -> Figur
     lo, hi = curves.ZETA_FAMILY[0], curves.ZETA_FAMILY[-1]
     caption = (
         "The case's operating points on the regenerated response-integral charts (the "
-        "paper's Figs. 1-3): R_β2, R_β4 and R_β6 against s k0, one panel each, with the "
-        f"charts' ζ family ({lo:g} to {hi:g}) at each plane's a k0 (solid: longitudinal, "
-        "dashed: lateral) and, in black, the curves through the case's own ζ; circle: "
-        f"longitudinal, square: lateral operating point. R_β6 is {r6}."
+        "paper's Figs. 1-3): R_β2, R_β4 and R_β6 against s k0, one row per plane (top: "
+        f"longitudinal, bottom: lateral), with the charts' ζ family ({lo:g} to {hi:g}) at "
+        "the plane's a k0 and, in black dashes, the curve through the plane's own ζ; "
+        f"circle: longitudinal, square: lateral operating point. R_β6 is {r6} and drawn "
+        "times (s k0)^(2/3), which removes the common fall of the von Kármán tail and "
+        "spreads its ζ family."
     )
     points = []
     outside = []
@@ -95,11 +97,12 @@ def _operating_point(case: Case, results: Results, units: Presentation) -> Figur
             f"black curve is not one of the family's."
         )
     alt = (
-        "Three log-log panels of the response integrals R β2, R β4 and R β6 against the "
-        "gust scale parameter s k0 from 1 to 1000. Each holds coloured curves for the "
-        "damping ratios of the paper's charts, solid at the longitudinal and dashed at the "
-        "lateral a k0, black curves for the case's damping ratios, and the operating "
-        "points, a circle (longitudinal) and a square (lateral): " + "; ".join(points) + "."
+        "Six log-log panels in two rows (longitudinal, lateral) of the response integrals "
+        "R β2, R β4 and R β6 (R β6 multiplied by (s k0)^(2/3)) against the gust scale "
+        "parameter s k0 from 1 to 1000. Each holds one plane's coloured curves for the "
+        "damping ratios of the paper's charts at its a k0, a black dashed curve for its own "
+        "damping ratio, and its operating point, a circle (longitudinal) or a square "
+        "(lateral): " + "; ".join(points) + "."
     )
     return FigureText(caption, alt)
 
@@ -238,7 +241,7 @@ def _n0_beta_max(case: Case, results: Results, units: Presentation) -> FigureTex
         "N0 of both responses against the truncation β_max of R_β6 (R_β2 and R_β4 to "
         "infinity)"
         + (f"; the case's β_max = {bmax:g} marked (dotted line, circles)" if bmax else "")
-        + "; the untruncated values dotted."
+        + "; the untruncated values marked by triangles beyond the right edge."
     )
     parts = []
     for plane, name in (("longitudinal", "normal load factor"), ("lateral", "tail load")):
