@@ -140,6 +140,11 @@ Outside the box (4000 random points per scheme, ak0 from 1e-6 to 100 and 0, sk0 
 to 1e5, zeta from 1e-4) the worst error found is 1.4e-11 (resonant scheme, R_6 at ak0 near
 100) and 2.4e-14 (heavily damped); single points with ak0 > 80 and zeta < 1e-3 reach 2e-10
 in R_6 (resonant scheme, the panels below beta = 2 that follow the steep cut-off).
+Single points checked later against scipy's adaptive quadrature (issue 17, not yet
+against mpmath) differ more in R_6 far outside the box: up to 1.5e-10 in the resonant
+scheme at ak0 from 30 to 90 with zeta = 0.3, and 6.6e-11 in the heavily damped one at
+ak0 = 90, sk0 = 1e5, zeta = 1.5, beta_max = 1; a single point also takes the panel counts
+of its own span, so it can be less accurate than the same point in a batch.
 """
 
 from __future__ import annotations
