@@ -15,6 +15,7 @@ from gustreport.core.constants import FT
 from gustreport.core.design import FlightProfile
 from gustreport.core.model import LateralDerivatives, LongitudinalDerivatives
 from gustreport.regulations import load_tuned_gust_basis
+from tests.core.test_core_messages import refused
 
 CITED = "14 CFR 25.341(a)(5)(i) (Amdt. 25-141); CS 25.341(a)(5)(i)"
 LON = LongitudinalDerivatives(Z_w=-1.6, M_w=-0.05, M_wdot=-0.003, M_q=-2.4)
@@ -24,13 +25,6 @@ UNSTABLE = LongitudinalDerivatives(Z_w=-1.7, M_w=0.05, M_wdot=0.0, M_q=-1.5)
 NOT_DAMPED = (
     "the mode with pole 1.564 1/s is not damped: the response to a single gust does not decay"
 )
-
-
-def refused(call, *args, **kwargs) -> str:
-    """The message of the ValueError ``call(*args, **kwargs)`` raises."""
-    with pytest.raises(ValueError) as raised:
-        call(*args, **kwargs)
-    return str(raised.value)
 
 
 @pytest.fixture(scope="module")
