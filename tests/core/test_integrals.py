@@ -511,7 +511,9 @@ def test_composite_gauss_legendre_rule_integrates_polynomials_exactly():
     """integrals._rule(npan, n) on [0, 1]: npan panels of n Gauss-Legendre nodes integrate
     every polynomial of degree < 2n exactly on each panel (here x^k, k < 2n: 1/(k+1)).
     A size no segment uses, so the rule is built here, not read from the cache that the
-    other tests (and a forked mutation run) have filled."""
+    other tests have filled; and taken out of the cache first, since a mutation run forks
+    each mutant from a process that has run this very test."""
+    integrals._RULE_CACHE.pop((3, 7), None)
     u, w = integrals._rule(3, 7)
     assert u.shape == w.shape == (21,) and np.all(np.diff(u) > 0) and 0 < u[0] < u[-1] < 1
     for k in range(14):
