@@ -115,3 +115,12 @@ def need_module(name: str) -> ModuleType:
         return importlib.import_module(name)
     except ImportError:
         missing(f"the Python package {name.split('.')[0]}", "pip install -e '.[test]'")
+
+
+def sigint_at_its_default() -> None:
+    """For ``subprocess.Popen(preexec_fn=...)``: SIGINT at its default in the child, as at
+    a terminal, even when the tests run from a background job (a shell starts those with
+    SIGINT ignored, and a child inherits that)."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_DFL)

@@ -100,7 +100,7 @@ def test_interrupted_batch_leaves_no_partial_files_and_rerun_completes(tmp_path)
 
     import yaml
 
-    from tests.conftest import ROOT
+    from tests.conftest import ROOT, sigint_at_its_default
 
     paths = []
     for i in range(8):
@@ -110,8 +110,11 @@ def test_interrupted_batch_leaves_no_partial_files_and_rerun_completes(tmp_path)
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "gustreport", "run", *paths, "--out", str(out), "--jobs", "2"]
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    # Ctrl-C as at a terminal: SIGINT at its default even where this test runs from a
+    # background job (a shell starts those with SIGINT ignored, and a child inherits it)
     proc = subprocess.Popen(cmd, cwd=ROOT, env=env, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)  # fmt: skip
+                            stderr=subprocess.PIPE, text=True,
+                            preexec_fn=sigint_at_its_default)  # fmt: skip
     deadline = time.monotonic() + 120
     while not any(out.glob("case-*/results.yaml")):
         assert proc.poll() is None, proc.communicate()

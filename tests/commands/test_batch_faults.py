@@ -19,7 +19,7 @@ from pathlib import Path
 import gustreport.commands.batch as batch
 import gustreport.output.folder as folder_module
 from gustreport.commands.batch import run_batch
-from tests.conftest import ROOT, sample_doc, write_case
+from tests.conftest import ROOT, sample_doc, sigint_at_its_default, write_case
 
 
 def cases(folder: Path, n: int) -> list[Path]:
@@ -167,9 +167,12 @@ def test_a_double_ctrl_c_ends_a_parallel_batch_within_seconds(tmp_path):
     out = tmp_path / "out"
     paths = [str(p) for p in cases(tmp_path, 8)]
     args = ["run", *paths, "--out", str(out), "--no-pdf", "--jobs", "2"]
+    # SIGINT at its default, as at a terminal, even from a background job (started with
+    # SIGINT ignored, which a child inherits)
     proc = subprocess.Popen([sys.executable, "-c", DRIVER, str(started), *args], cwd=ROOT,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            start_new_session=True)  # fmt: skip
+                            start_new_session=True,
+                            preexec_fn=sigint_at_its_default)  # fmt: skip
     deadline = time.monotonic() + 120
     while len(list(started.iterdir())) < 2 or not (out / "case-0" / "results.yaml").exists():
         assert proc.poll() is None, proc.communicate()
