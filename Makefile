@@ -31,8 +31,8 @@ lint: $(VENV)/.installed-test
 	$(VENV)/bin/ruff format --check .
 
 # Mutation testing (docs/testing.md): mutmut over gustreport/core, then every number of
-# the regulation tables, at low priority; not part of CI. The last run took about half an
-# hour on a 2-core machine shared with other work (docs/testing.md, "Last run"); mutmut
+# the regulation tables, at low priority; not part of CI. The last runs took 33 to 46 min
+# on a 2-core machine shared with other work (docs/testing.md, "Last run"); mutmut
 # keeps its results, so an interrupted run resumes where it stopped.
 $(VENV)/.installed-mutation: $(VENV)/.installed-test
 	$(PY) -m pip install --quiet -e '.[test,mutation]'
