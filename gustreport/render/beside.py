@@ -6,21 +6,20 @@ A single report so uses the machine's second processor core.
 Only where the program allows it (:func:`allow`: ``gustreport run`` of one case, whose
 process ends with it; a batch already runs one case per core), where the system can
 fork, and while the process has a single thread (a fork copies the locks other threads
-hold, never the threads that would release them). The child runs exactly the functions
-the main process would, on the same objects, so the SVG text is the same byte for byte;
-should the child fail in any way, the main process draws what it has not received
-itself.
+hold, never the threads that would release them).
 
-The child can be forked early (:func:`start`, at the command's start): it then imports
-matplotlib while the main process imports the rest, reads the case and computes, and
-waits for its plan, which :class:`Drawings` sends it (pickled: the same numbers, so the
-same SVG text).
+The child is forked by :func:`start`, as early as the command can (then it imports
+matplotlib while the main process imports the rest, reads the case and computes), or
+else when :class:`Drawings` first needs it. It waits for its plan, which Drawings sends
+it pickled, and runs exactly the functions the main process would, on the same numbers,
+so the SVG text is the same byte for byte; should the child fail in any way (a plan
+that cannot be pickled included), the main process draws what it has not received
+itself.
 """
 
 from __future__ import annotations
 
 import contextlib
-import functools
 import os
 import pickle
 import signal
@@ -50,10 +49,9 @@ class Drawings:
         self.pid: int | None = None
         self.pipe: Any = None
         if beside and plan:
+            start()  # the program forks its child early; else it is forked now
             if _WAITING:
                 self._hand_over(*_WAITING.pop())
-            elif _can_fork():
-                self._fork()
 
     def source(self, name: str) -> Callable[[], str]:
         """A function giving the SVG text of figure ``name`` (waits for it if needed)."""
@@ -66,20 +64,6 @@ class Drawings:
         if name not in self.drawn:
             self.drawn[name] = self.plan[name]()
         return self.drawn[name]
-
-    def _fork(self) -> None:
-        read, write = os.pipe()
-        try:
-            pid = os.fork()
-        except OSError:  # no more processes: draw here
-            os.close(read)
-            os.close(write)
-            return
-        if pid == 0:  # the child: draw, send, and end without any clean-up of its own
-            os.close(read)
-            _child(lambda: self.plan, write)
-        os.close(write)
-        self.pid, self.pipe = pid, os.fdopen(read, "rb")
 
     def _hand_over(self, pid: int, plan_fd: int, frames_fd: int) -> None:
         """Send the plan to the child :func:`start` forked; it draws from there on."""
@@ -134,7 +118,7 @@ def start() -> None:
     if pid == 0:
         os.close(plan_write)
         os.close(frames_read)
-        _child(functools.partial(_plan_from, plan_read), frames_write)
+        _child(plan_read, frames_write)
     os.close(plan_read)
     os.close(frames_write)
     _WAITING.append((pid, plan_write, frames_read))
@@ -168,13 +152,13 @@ def _plan_from(fd: int) -> dict[str, Callable[[], str]]:
     return pickle.loads(received[0])
 
 
-def _child(plan: Callable[[], dict[str, Callable[[], str]]], fd: int) -> NoReturn:
+def _child(plan_fd: int, fd: int) -> NoReturn:
     """The child's life: get the plan, draw each figure and send it as soon as it is
     drawn, and end without any clean-up of its own (nor the parent's)."""
     status = 1
     try:
         with os.fdopen(fd, "wb") as out:
-            for frame in _frames(plan()):
+            for frame in _frames(_plan_from(plan_fd)):
                 out.write(_HEADER.pack(len(frame)) + frame)
                 out.flush()
         status = 0

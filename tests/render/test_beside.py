@@ -13,15 +13,21 @@ import pytest
 from gustreport.render import beside
 
 
+def _draw(name: str, main: int, fail_in_child: tuple[str, ...]) -> str:
+    if os.getpid() != main and name in fail_in_child:
+        os._exit(3)  # the child dies on this figure
+    return f"<svg>{name} drawn by {'child' if os.getpid() != main else 'main'}</svg>"
+
+
 def _plan(*names: str, fail_in_child: tuple[str, ...] = ()) -> dict:
+    """A plan the child can be handed: functions of this module, pickled by name."""
     main = os.getpid()
+    return {name: functools.partial(_draw, name, main, fail_in_child) for name in names}
 
-    def draw(name: str) -> str:
-        if os.getpid() != main and name in fail_in_child:
-            os._exit(3)  # the child dies on this figure
-        return f"<svg>{name} drawn by {'child' if os.getpid() != main else 'main'}</svg>"
 
-    return {name: (lambda name=name: draw(name)) for name in names}
+def _slow() -> str:
+    time.sleep(3600)
+    return "<svg/>"
 
 
 SINGLE_THREADED = beside.single_threaded
@@ -96,7 +102,7 @@ def test_a_child_that_dies_leaves_the_rest_to_the_main_process(allowed):
 def test_drawings_no_longer_wanted_end_the_child(allowed):
     """close() kills a child still drawing (here one that would draw for an hour) and
     reaps it; nothing is left running."""
-    drawings = beside.Drawings({"slow": lambda: time.sleep(3600) or "<svg/>"}, beside=True)
+    drawings = beside.Drawings({"slow": _slow}, beside=True)
     pid = drawings.pid
     assert pid is not None
     drawings.close()
@@ -107,22 +113,13 @@ def test_drawings_no_longer_wanted_end_the_child(allowed):
         os.kill(pid, 0)
 
 
-def _drawn_where(name: str, main: int) -> str:
-    return f"<svg>{name} drawn by {'child' if os.getpid() != main else 'main'}</svg>"
-
-
-def _picklable_plan(*names: str) -> dict:
-    """A plan the early child can be handed: functions of the module, pickled by name."""
-    return {name: functools.partial(_drawn_where, name, os.getpid()) for name in names}
-
-
 def test_a_child_started_early_draws_the_plan_it_is_handed(allowed):
     """start() forks before the plan exists (the program's start); the first Drawings
     with ``beside`` hands it the plan (pickled) and receives the figures in order."""
     beside.start()
     try:
         ((pid, _, _),) = beside._WAITING
-        drawings = beside.Drawings(_picklable_plan("a", "b"), beside=True)
+        drawings = beside.Drawings(_plan("a", "b"), beside=True)
         assert drawings.pid == pid and beside._WAITING == []
         assert drawings.svg("b") == "<svg>b drawn by child</svg>"
         assert drawings.svg("a") == "<svg>a drawn by child</svg>"
@@ -138,9 +135,10 @@ def test_a_plan_that_cannot_be_handed_over_is_drawn_here(allowed):
     then drawn by the main process."""
     beside.start()
     ((pid, _, _),) = beside._WAITING
-    drawings = beside.Drawings(_plan("a", "b"), beside=True)
+    unpicklable = {name: (lambda name=name: f"<svg>{name} drawn here</svg>") for name in "ab"}
+    drawings = beside.Drawings(unpicklable, beside=True)
     assert drawings.pid is None
-    assert drawings.svg("b") == "<svg>b drawn by main</svg>"
+    assert drawings.svg("b") == "<svg>b drawn here</svg>"
     with pytest.raises(ChildProcessError):  # ended and reaped
         os.waitpid(pid, 0)
 
