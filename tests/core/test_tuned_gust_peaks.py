@@ -208,6 +208,13 @@ def test_conditions_in_a_stack_equal_each_condition_alone():
     assert min(peaks.record_max) >= min_record_s > records[0]
 
 
+# the airplane of the design-value tests below, as tuned_gust_design_values takes it
+DESIGN = dict(
+    U=U, rho=RHO, c=C, b=B, q=Q, S=S, CY_beta_vt=CYB_VT, CY_r_vt=CYR_VT,
+    a_vertical=0.6, a_lateral=0.8, U_ref_mps=17.07, F_g=1.0,
+)  # fmt: skip
+
+
 def test_condition_that_does_not_decay_is_nan_in_the_design_values():
     """Y_v = N_v = 0 with a gust term Y_v' = −0.2: v̇ = −U r + 0.2 u, ṙ = N_r r, the pole
     s = 0 of v is excited and seen (Y_VT ∝ v): the response to one gust never decays,
@@ -215,13 +222,9 @@ def test_condition_that_does_not_decay_is_nan_in_the_design_values():
     single search (tuned_gust_response, the same grid and refinement), to 1e-12."""
     # Y_v = −0.0: the pole comes out as −0.0, σ = +0.0, the very edge of "not damped"
     lat = LateralDerivatives(np.array([-0.2, -0.0]), np.array([0.01, 0.0]), -0.4)
-    kw = dict(
-        U=U, rho=RHO, c=C, b=B, q=Q, S=S, CY_beta_vt=CYB_VT, CY_r_vt=CYR_VT,
-        a_vertical=0.6, a_lateral=0.8, U_ref_mps=17.07, F_g=1.0,
-    )  # fmt: skip
-    v = tuned_gust_design_values(LON, lat, **kw, Y_v_gust=-0.2)
+    v = tuned_gust_design_values(LON, lat, **DESIGN, Y_v_gust=-0.2)
     assert np.isnan(v.Y_vt_max_N[1]) and np.isnan(v.critical_H_lateral_m[1])
-    single = tg.tuned_gust_response(LON, LAT, **kw, Y_v_gust=-0.2)
+    single = tg.tuned_gust_response(LON, LAT, **DESIGN, Y_v_gust=-0.2)
     assert v.Y_vt_max_N[0] == pytest.approx(single.Y_vt_max_N, rel=1e-12)
     assert v.delta_n_max == pytest.approx([single.delta_n_max] * 2, rel=1e-12)
 
@@ -231,13 +234,9 @@ def test_design_values_of_conditions_none_of_which_decays_are_nan():
     solved and each value is NaN, as the docstring says (this once raised: the runs of
     equal record length were built from an empty list)."""
     lat = LateralDerivatives(np.array([-0.0, -0.0]), np.array([0.0, 0.0]), -0.4)
-    kw = dict(
-        U=U, rho=RHO, c=C, b=B, q=Q, S=S, CY_beta_vt=CYB_VT, CY_r_vt=CYR_VT,
-        a_vertical=0.6, a_lateral=0.8, U_ref_mps=17.07, F_g=1.0,
-    )  # fmt: skip
-    v = tuned_gust_design_values(LON, lat, **kw, Y_v_gust=-0.2)
+    v = tuned_gust_design_values(LON, lat, **DESIGN, Y_v_gust=-0.2)
     assert np.isnan(v.Y_vt_max_N).all() and np.isnan(v.critical_H_lateral_m).all()
-    single = tg.tuned_gust_response(LON, LAT, **kw, Y_v_gust=-0.2)
+    single = tg.tuned_gust_response(LON, LAT, **DESIGN, Y_v_gust=-0.2)
     assert v.delta_n_max == pytest.approx([single.delta_n_max] * 2, rel=1e-12)
 
 
