@@ -952,16 +952,20 @@ def _plane_response(
     _require_decay(model)
     all_H = np.concatenate([H, hist_H])[None, :]
     all_U = np.concatenate([Uds, hist_Uds])[None, :]
+    _require_record(model, all_H, settings)
     keep = np.zeros(all_H.shape, dtype=bool)
     keep[0, H.size :] = True
-    if method == "fft":
-        peaks, records = _peaks(model, all_H, all_U, settings, keep)
-    else:
-        peaks, records = _peaks_by_integration(model, all_H, all_U, settings, keep)
+    with np.errstate(over="ignore", invalid="ignore"):  # a response not finite: refused next
+        if method == "fft":
+            peaks, records = _peaks(model, all_H, all_U, settings, keep)
+        else:
+            peaks, records = _peaks_by_integration(model, all_H, all_U, settings, keep)
     dt, lead, sigma = float(records.dt[0]), float(records.lead[0]), float(model.sigma[0])
     U = float(model.U[0])
     first = slice(0, H.size)
     peak_abs = peaks.peak_abs[0, first]
+    if not np.all(np.isfinite(peak_abs)):
+        raise ValueError(_too_large(model.plane, "response"))
     i = int(np.argmax(peak_abs))
     histories = tuple(
         _history(Hh, Ud, *records.kept[(0, H.size + j)], dt, lead, U, sigma)
@@ -1143,12 +1147,13 @@ def _longitudinal_model(
     assert U_ is not None and rho_ is not None
     _check_flight(U_, rho_, c, a)
     lon = LongitudinalDerivatives(p["Z_w"], p["M_w"], p["M_wdot"], p["M_q"])  # type: ignore[arg-type]
-    system = longitudinal_state_space(
-        lon,
-        U_,
-        Z_w_gust=p["Z_w_gust"],
-        M_w_gust=p["M_w_gust"],  # type: ignore[arg-type]
-    )
+    with np.errstate(over="ignore", invalid="ignore"):  # not finite: see _require_decay
+        system = longitudinal_state_space(
+            lon,
+            U_,
+            Z_w_gust=p["Z_w_gust"],
+            M_w_gust=p["M_w_gust"],  # type: ignore[arg-type]
+        )
     return _model("longitudinal", "delta_n", "g", U_, rho_, c, a, p, system)
 
 
@@ -1176,10 +1181,11 @@ def _lateral_model(
     assert U_ is not None and rho_ is not None
     _check_flight(U_, rho_, c, a)
     lat = LateralDerivatives(p["Y_v"], p["N_v"], p["N_r"])  # type: ignore[arg-type]
-    system = lateral_state_space(
-        lat, U_, p["q"], p["S"], p["b"], p["CY_beta_vt"], p["CY_r_vt"],  # type: ignore[arg-type]
-        Y_v_gust=p["Y_v_gust"], N_v_gust=p["N_v_gust"],  # type: ignore[arg-type]
-    )  # fmt: skip
+    with np.errstate(over="ignore", invalid="ignore"):  # not finite: see _require_decay
+        system = lateral_state_space(
+            lat, U_, p["q"], p["S"], p["b"], p["CY_beta_vt"], p["CY_r_vt"],  # type: ignore[arg-type]
+            Y_v_gust=p["Y_v_gust"], N_v_gust=p["N_v_gust"],  # type: ignore[arg-type]
+        )  # fmt: skip
     return _model("lateral", "Y_vt", "N", U_, rho_, c, a, p, system)
 
 
@@ -1205,8 +1211,30 @@ def _model(
     )
 
 
+def _too_large(plane: str, what: str) -> str:
+    return f"the {plane} {what} is not finite: its derivatives are too large for floating point"
+
+
+def _require_record(model: _PlaneModel, H: FloatArray, settings: _Settings) -> None:
+    """The single run's refusal of a record longer than ``_MAX_RECORD_SAMPLES``."""
+    dt, n, _lead = _records(H, model, settings)
+    if n[0] > _MAX_RECORD_SAMPLES:
+        raise ValueError(
+            f"the {model.plane} record would need more than {_MAX_RECORD_SAMPLES} samples "
+            f"(time step {dt[0]:.3g} s for the fastest pole, {model.fastest[0]:.4g} 1/s, "
+            f"record for the slowest decay, {model.sigma[0]:.4g} 1/s): the modes are too "
+            "far apart for the tuned-gust solver"
+        )
+
+
 def _require_decay(model: _PlaneModel) -> None:
-    """The single run's refusal of a mode whose response to a gust does not decay."""
+    """The single run's refusal of a derivative that is not finite, of a state space that
+    overflows, and of a mode whose response to a gust does not decay."""
+    for name, value in model.params.items():
+        if value is not None and not np.all(np.isfinite(value)):
+            raise ValueError(f"{name} must be finite, got {float(value[~np.isfinite(value)][0])}")
+    if np.any(np.isnan(model.sigma)):
+        raise ValueError(_too_large(model.plane, "state space"))
     for rate, pole in zip(model.sigma, model.slowest_pole, strict=True):
         if not rate > 0:
             raise ValueError(
@@ -1236,14 +1264,18 @@ def _decay_rates(system: StateSpace) -> tuple[FloatArray, ComplexArray]:
     n1 = c1 * b1 + c2 * b2 - d * (a11 + a22)
     n0 = d * (a11 * a22 - a12 * a21) + c1 * (a12 * b2 - a22 * b1) + c2 * (a21 * b1 - a11 * b2)
     quadratic = np.abs(n2) > 1e-14
+    with np.errstate(over="ignore"):
+        top = np.stack([-n1[quadratic], -n0[quadratic]], axis=-1) / n2[quadratic, None]
+    # a companion that overflows (n2 tiny against n1, n0): one zero lies beyond the range
+    # of floats and cancels no pole; the other is the linear root −n0/n1
+    fits = np.all(np.isfinite(top), axis=-1)
+    quadratic[quadratic] = fits
+    companion = np.zeros((int(fits.sum()), 2, 2))
+    companion[:, 0] = top[fits]
+    companion[:, 1, 0] = 1.0
+    zeros = np.full((*k, 2), np.nan, dtype=complex)
+    zeros[quadratic] = np.linalg.eigvals(companion)
     linear = ~quadratic & (np.abs(n1) > 1e-14)
-    companion = np.zeros((*k, 2, 2))
-    safe = np.where(quadratic, n2, 1.0)
-    companion[..., 0, 0], companion[..., 0, 1] = -n1 / safe, -n0 / safe
-    companion[..., 1, 0] = 1.0
-    companion = np.where(np.isfinite(companion), companion, 0.0)
-    zeros = np.linalg.eigvals(companion).astype(complex)
-    zeros[~quadratic] = np.nan
     zeros[linear, 0] = -n0[linear] / n1[linear]
     alive = np.ones(poles.shape, dtype=bool)
     tolerance = 1e-6 * np.maximum(1.0, np.abs(poles))
@@ -1256,8 +1288,8 @@ def _decay_rates(system: StateSpace) -> tuple[FloatArray, ComplexArray]:
     j = np.argmin(rates, axis=-1)
     rate = np.take_along_axis(rates, j[..., None], axis=-1)[..., 0]
     pole = np.take_along_axis(poles, j[..., None], axis=-1)[..., 0]
-    bad = ~np.all(np.isfinite(A), axis=(-2, -1))
-    return np.where(bad, np.nan, rate), pole
+    finite = [np.all(np.isfinite(M), axis=(-2, -1)) for M in (A, B, C, D)]
+    return np.where(np.logical_and.reduce(finite), rate, np.nan), pole
 
 
 # Offset left by the Poisson-kernel tails of the neighbouring periods, relative to the gust.
@@ -1271,12 +1303,14 @@ _FFT_SIZES = np.unique([f << e for e in range(1, 48) for f in (8, 9, 10, 11, 12,
 
 
 def _fft_sizes(samples: ArrayLike) -> NDArray[np.int64]:
-    """The record length [samples] of at least ``samples`` (see ``_FFT_SIZES``).
+    """The record length [samples] of at least ``samples`` (see ``_FFT_SIZES``); the
+    largest size beyond it (a record longer than ``_MAX_RECORD_SAMPLES``, never solved).
 
-    >>> _fft_sizes([1, 17, 4097]).tolist()
-    [16, 18, 4608]
+    >>> _fft_sizes([1, 17, 4097, 1e300]).tolist() == [16, 18, 4608, int(_FFT_SIZES[-1])]
+    True
     """
-    return _FFT_SIZES[np.searchsorted(_FFT_SIZES, np.asarray(samples), side="left")]
+    i = np.searchsorted(_FFT_SIZES, np.asarray(samples), side="left")
+    return _FFT_SIZES[np.minimum(i, _FFT_SIZES.size - 1)]
 
 
 @dataclass(frozen=True)
@@ -1362,6 +1396,10 @@ _PEAK_FIELDS = ("H", "U_ds", "w", "peak_max", "time_max", "peak_min", "time_min"
 # about 80 bytes per line, 80 MB, whatever the number of conditions and gradients.
 _BATCH_VALUES = 1_000_000
 
+# Longest record solved [samples] (128 MB per row): a realistic airplane needs 1e4 to 1e6;
+# more means modes 1e6 times apart (a fastest pole far above the slowest decay rate).
+_MAX_RECORD_SAMPLES = 2**24
+
 
 def _peaks(
     model: _PlaneModel,
@@ -1379,7 +1417,8 @@ def _peaks(
     its gradients, one batched inverse real FFT, the extremes of each row. A condition's
     values do not depend on the others in its batch. The rows of ``keep`` also return
     their records (y and the filtered gust, for histories). A condition whose response
-    does not decay (σ ≤ 0) is not computed (NaN).
+    does not decay (σ ≤ 0), or whose record would be longer than ``_MAX_RECORD_SAMPLES``,
+    is not computed (NaN).
     """
     k, m = H.shape
     w = U_ds * np.sqrt(RHO0 / model.rho)[:, None]
@@ -1388,7 +1427,8 @@ def _peaks(
         name: np.full((k, m), np.nan) for name in ("peak_max", "time_max", "peak_min", "time_min")
     }
     kept: dict[tuple[int, int], tuple[FloatArray, FloatArray]] = {}
-    rc, rj = np.nonzero(np.isfinite(H) & (model.sigma > 0)[:, None])  # condition-major
+    computed = (model.sigma > 0) & (n <= _MAX_RECORD_SAMPLES)
+    rc, rj = np.nonzero(np.isfinite(H) & computed[:, None])  # condition-major
     order = np.argsort(n[rc], kind="stable")
     rc, rj = rc[order], rj[order]
     sizes = n[rc]
@@ -1554,7 +1594,10 @@ def _peaks_by_integration(
     system = StateSpace(s.A[0], s.B[0], s.C[0], s.D[0])
     w = U_ds * np.sqrt(RHO0 / model.rho)[:, None]
     U, size, step = float(model.U[0]), int(n[0]), float(dt[0])
-    y, u = _solve_time(system, H[0], w[0], U, model.a, model.c, step, size, float(lead[0]))
+    try:
+        y, u = _solve_time(system, H[0], w[0], U, model.a, model.c, step, size, float(lead[0]))
+    except np.linalg.LinAlgError as error:  # the discretised system overflows
+        raise ValueError(_too_large(model.plane, "response")) from error
     pmax, tmax, pmin, tmin = _extremes(y, step)
     rows = np.flatnonzero(keep[0])
     kept = {(0, int(r)): (y[r], u[r]) for r in rows}
@@ -1621,7 +1664,7 @@ def _search(
         ]
         # leave out gradients already evaluated (to rounding: a second pass can land on
         # the first pass's points up to the last bits)
-        seen = np.isclose(H_new[:, :, None], merged.H[rows][:, None, :], rtol=1e-9, atol=0.0)
+        seen = np.isclose(H_new[:, :, None], merged.H[rows][:, None, :], rtol=1e-12, atol=0.0)
         H_new = np.sort(np.where(seen.any(axis=2), np.nan, H_new), axis=1)
         fresh = np.isfinite(H_new).any(axis=1)
         active[rows[~fresh]] = False

@@ -136,3 +136,50 @@ def test_the_tuned_gust_response_needs_the_tail_and_a_damped_mode():
         refused(tg.tuned_gust_response, UNSTABLE, None, CY_beta_vt=None, CY_r_vt=None, **flight)
         == NOT_DAMPED
     )
+
+
+def test_a_derivative_that_is_not_finite_or_too_large_is_named_before_any_solve():
+    """A NaN or infinite derivative is named with its value; a finite one too large for
+    floating point gives a state space (M_ẇ U = 1e307 × 200 overflows in A) or a
+    response (gust derivatives 1e300: the frequency response overflows) that is not
+    finite, refused by both methods, never NaN peaks or a linear-algebra error."""
+
+    def lon(d=LON, method="fft", **kwargs):
+        return refused(
+            tg.longitudinal_gust_response, d, 200.0, 1.0, 3.0, 0.8, [50.0], 15.0,
+            method=method, **kwargs,
+        )  # fmt: skip
+
+    assert lon(Z_w_gust=np.inf) == "Z_w_gust must be finite, got inf"
+    assert lon(M_w_gust=-np.inf, method="time") == "M_w_gust must be finite, got -inf"
+    assert lon(dataclasses.replace(LON, Z_w=np.nan)) == "Z_w must be finite, got nan"
+    overflow = dataclasses.replace(LON, M_wdot=1e307)
+    too_large = "is not finite: its derivatives are too large for floating point"
+    assert lon(overflow) == f"the longitudinal state space {too_large}"
+    for method in ("fft", "time"):
+        assert lon(Z_w_gust=1e300, M_w_gust=1e300, method=method) == (
+            f"the longitudinal response {too_large}"
+        )
+    lat = LateralDerivatives(Y_v=-0.2, N_v=0.01, N_r=-0.4)
+    assert refused(
+        tg.lateral_gust_response, lat, 200.0, 1.0, 3.0, 0.8, 2e4, 100.0, 30.0, -0.3, 0.1,
+        [50.0], 15.0, N_v_gust=np.nan,
+    ) == "N_v_gust must be finite, got nan"  # fmt: skip
+
+
+def test_a_record_too_long_for_the_solver_is_refused_with_its_modes():
+    """M_q = −1e5 1/s: Eq. (5)'s poles are the roots of s² + 100001.9 s + 160005.0 (sum
+    Z_w + M_q + U M_ẇ = −1.6 − 1e5 − 0.3, product Z_w (M_q + U M_ẇ) − U (M_w + M_ẇ Z_w)
+    = 160000.48 + 4.52), about −1e5 and −160005.0/100001.9 = −1.600 1/s. A time step of
+    1/(64 × 1e5) = 1.5625e-7 s over ln(1e7)/1.6 = 10 s of decay is 6.4e7 samples, more
+    than 2^24 = 16777216: refused by both methods."""
+    stiff = dataclasses.replace(LON, M_q=-1e5)
+    for method in ("fft", "time"):
+        assert refused(
+            tg.longitudinal_gust_response, stiff, 200.0, 1.0, 3.0, 0.8, [50.0], 15.0,
+            method=method,
+        ) == (
+            "the longitudinal record would need more than 16777216 samples (time step "
+            "1.56e-07 s for the fastest pole, 1e+05 1/s, record for the slowest decay, "
+            "1.6 1/s): the modes are too far apart for the tuned-gust solver"
+        )  # fmt: skip

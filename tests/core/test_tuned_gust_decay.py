@@ -146,3 +146,38 @@ def test_pitch_locked_airplane_decays_at_the_plunge_rate():
     zeta_w0 = -(Mq[1] + Zw[1] + U * Mwd[1]) / 2
     assert zeta_w0 < w0  # oscillatory: both poles at −ζω0 ± iω0(1 − ζ²)^½
     assert sigma[1] == pytest.approx(zeta_w0, rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("poles", "rate"),
+    [((-2.0, -1.0), 2.0), ((0.0, -1.0), 0.0)],
+    ids=["zero on the slow pole", "zero on the decaying pole of an integrator"],
+)
+def test_a_companion_beyond_the_float_range_keeps_its_finite_zero(poles, rate):
+    """N(s) = 1e-13 s² + 1e300 s + 1e300: D = 1e-13 keeps the numerator quadratic
+    (above the 1e-14 of scipy.signal.normalize), but its companion −n1/n2 = −1e313
+    overflows. Its zeros are −1 (to 1e-15: the linear root −n0/n1) and about −1e313,
+    which cancels no pole. So the pole at −1 is hidden and the rate is the other
+    pole's: 2 (poles −2, −1), or 0 (poles 0, −1: an integrator, not damped), by hand.
+    A zero made 0 by the overflow would hide the wrong pole (rate 1 in both)."""
+    sigma, pole = tg._decay_rates(stack([realise((1e-13, 1e300, 1e300), poles)] * 2))
+    assert sigma == pytest.approx([rate, rate], rel=1e-12, abs=1e-12)
+    assert pole == pytest.approx([poles[0]] * 2, rel=1e-12, abs=1e-12)
+
+
+@pytest.mark.parametrize("matrix", ["B", "C", "D"])
+def test_a_gust_or_output_matrix_not_finite_gives_nan_for_its_condition_only(matrix):
+    """A condition whose B (a gust derivative inf), C or D is not finite has no decay
+    rate either, even though its A, and so its poles, are finite; its neighbours keep
+    theirs (5 and 1, as above)."""
+    good1 = realise(poly(-1.0, -7.0, gain=2.0), (-1.0, -5.0))
+    good2 = realise(poly(gain=4.0), (-1.0, -5.0))
+    i = "ABCD".index(matrix)
+    broken = good1[i].copy()
+    broken[0, 0] = np.inf
+    bad = (*good1[:i], broken, *good1[i + 1 :])
+    with np.errstate(invalid="ignore"):  # inf − inf in the numerator of that condition
+        sigma, _ = tg._decay_rates(stack([good1, bad, good2]))
+    assert sigma[0] == pytest.approx(5.0, rel=1e-12)
+    assert np.isnan(sigma[1])
+    assert sigma[2] == pytest.approx(1.0, rel=1e-12)

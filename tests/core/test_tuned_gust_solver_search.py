@@ -40,7 +40,7 @@ def by_hand(grid, H_star, passes=2, points=9):
         if i == 0 or i == Hs.size - 1:
             break
         new = np.geomspace(Hs[i - 1], Hs[i + 1], points + 2)[1:-1]
-        new = [h for h in new if not np.any(np.isclose(h, Hs, rtol=1e-9, atol=0.0))]
+        new = [h for h in new if not np.any(np.abs(h - Hs) <= 1e-12 * np.abs(Hs))]
         H += new
     return np.array(sorted(H))
 
@@ -110,12 +110,15 @@ def test_without_refinement_the_grid_is_all():
     assert len(calls) == 1 and np.array_equal(merged.H[0], GRID)
 
 
-def test_a_gradient_near_but_not_on_an_evaluated_one_is_evaluated():
-    """Only gradients evaluated already to rounding are left out: on the grid
-    (10, 20(1 + 5e-6), 40) m the first pass's middle gradient √(10·40) = 20 m lies 5e-6
-    (relative) from the grid's 20.0001 m, far above rounding: it is new and evaluated
-    (and, H* = 20 m, it becomes the maximum)."""
-    grid = np.array([10.0, 20.0 * (1 + 5e-6), 40.0])
+@pytest.mark.parametrize("gap", [5e-6, 1e-10])
+def test_a_gradient_near_but_not_on_an_evaluated_one_is_evaluated(gap):
+    """Only gradients evaluated already to rounding (1e-12 relative: geomspace's last
+    bits) are left out: on the grid (10, 20(1 + gap), 40) m the first pass's middle
+    gradient √(10·40) = 20 m lies ``gap`` (relative) from the grid's second point, far
+    above rounding (1e-10 of 20 m is 2e-9 m: an absolute tolerance such as isclose's
+    default 1e-8 would drop it): it is new and evaluated (and, H* = 20 m, it becomes
+    the maximum)."""
+    grid = np.array([10.0, 20.0 * (1 + gap), 40.0])
     merged = tg._search(make_solve([20.0], []), grid[None, :], refine=True)
     got = merged.H[0][np.isfinite(merged.H[0])]
     assert np.any(np.abs(got - 20.0) < 1e-12)
@@ -123,3 +126,15 @@ def test_a_gradient_near_but_not_on_an_evaluated_one_is_evaluated():
     assert got.size == 3 + 9 + 9
     _, H_crit, _ = merged.critical()
     assert H_crit[0] == pytest.approx(20.0, rel=1e-14)
+
+
+def test_a_gradient_on_an_evaluated_one_to_rounding_is_left_out():
+    """The other side of the rule: a second pass's gradient that equals an evaluated
+    one to a few units in the last place is not solved again. Grid (10, 20(1 + 4u), 40)
+    m, u = 2^-52: the first pass's middle √(10·40) = 20 m is within 4u·20 m of the
+    grid's second point, so the first pass adds 8 gradients, not 9."""
+    grid = np.array([10.0, 20.0 * (1 + 4 * 2.0**-52), 40.0])
+    merged = tg._search(make_solve([20.0], []), grid[None, :], refine=True)
+    got = merged.H[0][np.isfinite(merged.H[0])]
+    assert got == pytest.approx(by_hand(grid, 20.0), rel=1e-12)
+    assert got.size == 3 + 8 + 8
