@@ -727,7 +727,11 @@ class TunedGustHistory:
         Design gust velocity [m/s EAS].
     t_s : numpy.ndarray
         Time from the airplane's entry into the gust [s] (negative: the precursor of the
-        zero-phase unsteady-lift filter).
+        zero-phase unsteady-lift filter): the record's samples from −min(T0/4, lead)
+        to T0 + 8/σ, both ends included (T0 = 2H/U the gust's duration, lead the
+        record's start before the gust, σ the slowest decay rate: the response has
+        decayed to e⁻⁸; T0 + T0 for a pure gain), every k-th sample so that at most 4001
+        are kept (k as small as that allows).
     gust_mps : numpy.ndarray
         Filtered gust φ∗w_g driving the equations [m/s TAS].
     response : numpy.ndarray
