@@ -6,7 +6,10 @@ mutants sorted into the classes docs/testing.md argues equivalent, and the other
 
 ``--survivors`` lists the survivors that are in no equivalent class, by function, with
 the lines mutmut changed (``.venv/bin/mutmut show NAME`` prints one's whole diff);
-``--diffs`` lists every survivor with its lines, the equivalent ones too.
+``--diffs`` lists every survivor with its lines, the equivalent ones too. ``--rekey``
+finds the argued entries whose mutant was numbered anew (its function changed): the one
+unclaimed survivor of that function whose added line holds the entry's piece; with
+``--write`` it renames the entries in scripts/argued_mutants/.
 
 Reads mutmut's own records (``mutants/**/*.meta``, JSON) and the mutated sources in
 ``mutants/``; exit status 0.
@@ -21,6 +24,7 @@ import sys
 import tokenize
 import tomllib
 from collections import Counter, defaultdict
+from functools import partial
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -54,13 +58,24 @@ ARGUMENTS = {
     "same value": "the same value by an argument of its own (docs/testing.md, the table)",
 }
 
+# Survivors that are not equivalent but that no test at the method's accuracy can tell
+# from the code, each listed with what it changes, as measured (docs/mutants-left.md):
+# counted apart, never as equivalent.
+NOT_EQUIVALENT = {
+    "message text": "only the text of a message changes, no number",
+    "tie": "the code's branch changes only where a value equals a threshold exactly (a set "
+    "of measure zero); the two branches agree there to the method's accuracy",
+    "below accuracy": "values change, but by less than the method's accuracy (each "
+    "measured: the note)",
+}
+
 # Survivors argued equivalent one by one (docs/testing.md, "Surviving mutants"), in files
 # per core module: scripts/argued_mutants/<module>.toml or <module>.<part>.toml. Each
 # mutant's entry gives a piece of the line mutmut added, which guards against a
 # renumbering (when the function changes, mutmut numbers its mutants anew, a name then
 # names another mutant, and it is no longer counted here until argued again), and its
 # argument; a file may add arguments of its own in [arguments]. An entry may also be
-# argued "message text" (only a message changes).
+# one of NOT_EQUIVALENT.
 ARGUED_FOLDER = ROOT / "scripts" / "argued_mutants"
 
 
@@ -72,7 +87,7 @@ def load_argued(folder: Path = ARGUED_FOLDER) -> dict[str, tuple[str, str]]:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
         ARGUMENTS.update(data.get("arguments", {}))
         for key, entry in data.get("mutants", {}).items():
-            if entry["argument"] not in {*ARGUMENTS, "message text"}:
+            if entry["argument"] not in {*ARGUMENTS, *NOT_EQUIVALENT}:
                 raise SystemExit(f"{path}: {key}: unknown argument {entry['argument']!r}")
             module = path.name.split(".")[0]
             argued[f"gustreport.core.{module}.{key}"] = (entry["added"], entry["argument"])
@@ -80,6 +95,40 @@ def load_argued(folder: Path = ARGUED_FOLDER) -> dict[str, tuple[str, str]]:
 
 
 ARGUED = load_argued()
+
+
+def _renamed(mapping: dict[str, str], match: re.Match[str]) -> str:
+    return f"[mutants.{mapping.get(match[1], match[1])}]"
+
+
+def rekey(survivors: dict[str, list[str]], write: bool) -> None:
+    """Print (and with ``write`` apply) the new names of argued entries whose mutant was
+    numbered anew; ``survivors``: name -> added lines."""
+    stale = {n for n, (piece, _) in ARGUED.items()
+             if not any(piece in line for line in survivors.get(n, []))}  # fmt: skip
+    claimed = set(ARGUED) - stale
+    renames: dict[str, str] = {}
+    for old in sorted(stale):
+        function, piece = old.rpartition("__mutmut_")[0], ARGUED[old][0]
+        found = [n for n, lines in survivors.items()
+                 if n.startswith(function + "__mutmut_") and n not in claimed
+                 and any(piece in line for line in lines)]  # fmt: skip
+        if len(found) == 1:
+            renames[old] = found[0]
+            claimed.add(found[0])
+        print(f"{old}: " + (f"now {found[0]}" if len(found) == 1 else
+                            f"{len(found)} candidates (killed, gone or ambiguous)"))  # fmt: skip
+    if not write or not renames:
+        return
+    for path in sorted(ARGUED_FOLDER.glob("*.toml")):
+        module = f"gustreport.core.{path.name.split('.')[0]}."
+        text = path.read_text(encoding="utf-8")
+        mapping = {o.removeprefix(module): n.removeprefix(module)
+                   for o, n in renames.items() if o.startswith(module)}  # fmt: skip
+        new = re.sub(r"^\[mutants\.(\w+)\]$", partial(_renamed, mapping), text, flags=re.M)
+        if new != text:
+            path.write_text(new, encoding="utf-8")
+            print(f"rewrote {path.relative_to(ROOT)}")
 
 
 def argued(name: str, added: list[str]) -> str | None:
@@ -213,8 +262,12 @@ def main(argv: list[str]) -> int:
 
     classes: Counter[str] = Counter()
     left: dict[str, list[tuple[str, list[str], list[str]]]] = defaultdict(list)
+    lines = {name: changed_lines(name) for name in survivors}
+    if "--rekey" in argv:
+        rekey({n: added for n, (_, added) in lines.items()}, "--write" in argv)
+        return 0
     for name in survivors:
-        removed, added = changed_lines(name)
+        removed, added = lines[name]
         cls = equivalent_class(removed, added) or argued(name, added)
         if cls is None and message_only(removed, added):
             cls = "message text"
@@ -233,11 +286,17 @@ def main(argv: list[str]) -> int:
         print(f"  equivalent, {cls}: {classes[cls]} ({why})")
     for cls, why in ARGUMENTS.items():
         print(f"  equivalent, argued one by one ({cls}): {classes[cls]} ({why})")
-    print(f"  message text only (not equivalent, no number changes): {classes['message text']}")
+    for cls, why in NOT_EQUIVALENT.items():
+        print(f"  not equivalent, {cls}: {classes[cls]} ({why})")
     print(f"  left: {classes['left']}")
     print(
         f"killed {killed} of the {mutants - equivalent} mutants not argued equivalent "
         f"({killed / (mutants - equivalent):.1%})"
+    )
+    listed = killed + sum(classes[c] for c in NOT_EQUIVALENT)
+    print(
+        f"killed, or not equivalent and listed with what they change: {listed} of "
+        f"{mutants - equivalent} ({listed / (mutants - equivalent):.1%})"
     )
     for function, items in sorted(left.items(), key=lambda kv: -len(kv[1])):
         print(f"\n{function}: {len(items)}")
