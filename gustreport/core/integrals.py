@@ -9,9 +9,16 @@ r"""Response integrals :math:`R_j` of Eq. (19), computed exactly and fast.
 
 All quantities are nondimensional [-]. ``R_0``, ``R_2`` and ``R_4`` are always integrated to
 infinity; ``R_6`` to ``beta_max`` (a truncation, METHOD.md) or to infinity. Any damped mode
-is accepted, 0 < zeta <= 10 (the paper's charts stop at 0.5). With ``spectrum="dryden"`` the
-von Karman factor (Eq. 4) is replaced by the Dryden one, :math:`[1 + 3(sk_0\beta)^2] /
-[1 + (sk_0\beta)^2]^2`, with the same attenuation (Eq. 17) and the same R_6 convention.
+is accepted, 1e-6 <= zeta <= 10 (the paper's charts stop at 0.5). With
+``spectrum="dryden"`` the von Karman factor (Eq. 4) is replaced by the Dryden one,
+:math:`[1 + 3(sk_0\beta)^2] / [1 + (sk_0\beta)^2]^2`, with the same attenuation (Eq. 17)
+and the same R_6 convention.
+
+The domain: ak0 = 0 or 1e-30 <= ak0 <= 100, 1e-6 <= sk0 <= 1e6, 1e-6 <= zeta <= 10,
+0 < beta_max <= 1e100 or infinite (the constants ``AK0_MIN``, ``AK0_MAX``, ``SK0_MIN``,
+``SK0_MAX``, ``ZETA_MIN``, ``constants.ZETA_MAX`` and ``BETA_FINITE_MAX``, each with why
+and its accuracy there). Every input inside gives finite integrals; any other is refused
+with :class:`IntegralDomainError`, naming the parameter, its value and its range.
 
 Quadrature design
 -----------------
@@ -145,6 +152,14 @@ against mpmath) differ more in R_6 far outside the box: up to 1.5e-10 in the res
 scheme at ak0 from 30 to 90 with zeta = 0.3, and 6.6e-11 in the heavily damped one at
 ak0 = 90, sk0 = 1e5, zeta = 1.5, beta_max = 1; a single point also takes the panel counts
 of its own span, so it can be less accurate than the same point in a batch.
+
+At the limits of the domain (tests/core/test_integrals_domain.py; the references are
+mpmath.quad at 30 digits with the peak, the knee and 1/ak0 as break points), over both
+spectra, zeta from 1e-6 to 10 and ak0 from 0 to 0.03: sk0 = 1e-6, 9.3e-15; sk0 = 1e6,
+1.6e-13; zeta = 1e-6, 3.3e-15; ak0 = 1e-30, 1.6e-13; beta_max = 1e100 with ak0 = 0,
+1.8e-14. The worst at ak0 = 100 is independent of those limits: 7.2e-10 in the untruncated
+R_6 at zeta = 0.3 and any sk0 <= 1 (both spectra; 1.6e-11 at zeta = 1e-6, 6e-12 at sk0 =
+1e6).
 """
 
 from __future__ import annotations
@@ -562,6 +577,36 @@ AK0_MAX = 100.0
 resonance (e^(-a k0 beta) < e^(-100) at beta = 1), and the panels that resolve the cut-off
 below beta = 2 would grow without bound."""
 
+AK0_MIN = 1.0e-30
+"""Smallest positive a k0 accepted (a k0 = 0, no attenuation, is accepted too); physically
+a k0 is 0.004 to 0.4. Below about 1e-50 the closed-form tail (segment 8) multiplies an
+underflowed (a k0)^(-s) by an overflowed incomplete gamma function (NaN), and an
+untruncated R_6, which grows like (a k0)^(-4/3), overflows below about 1e-230. At 1e-30 the
+integrals are within 1.6e-13 of 30-digit mpmath references."""
+
+SK0_MIN = 1.0e-6
+"""Smallest s k0 = L omega0/U accepted [-] (physically about 0.1 to 1000). The integrals
+stay finite down to about 1e-76 (with a k0 = 0; below, the tail's coefficient
+(1.339 s k0)^(-11/3) overflows), but the spectrum is flat long before: at 1e-6 (the knee
+at beta = 7e5) they are within 1e-14 of 30-digit mpmath references for a k0 <= 0.03."""
+
+SK0_MAX = 1.0e6
+"""Largest s k0 accepted [-]: beyond about 1e145, (1.339 s k0 beta)^2 overflows at the
+nodes (inf or NaN). At 1e6 (the knee at beta = 7e-7) the integrals are within 2e-13 of
+30-digit mpmath references (1e-11 at a k0 = 100)."""
+
+ZETA_MIN = 1.0e-6
+"""Smallest damping ratio accepted [-] (physically 0.01 to 5; the paper's charts start at
+0.005). Below about 1e-16, beta_r - zeta rounds to beta_r and the segment before the peak
+has no length in log(beta_r - beta) (a division by zero). At 1e-6 the integrals, of order
+1/zeta, are within 4e-15 of 30-digit mpmath references (2e-11 at a k0 = 100)."""
+
+BETA_FINITE_MAX = 1.0e100
+"""Largest finite upper limit of integration accepted [-]: ``beta_max`` of R_6 and each
+``beta`` of :func:`cumulative_response_integrals` (``np.inf`` stays accepted with a k0 > 0).
+With a k0 = 0, R_6 grows like beta_max^(4/3) (von Karman) and overflows beyond about
+1e220; at 1e100 it is within 2e-14 of 30-digit mpmath references."""
+
 
 class IntegralDomainError(ValueError):
     """Parameters outside the domain where the integrals are defined or supported."""
@@ -574,17 +619,26 @@ def _check(name: str, arr: np.ndarray, bad: np.ndarray, what: str) -> None:
 
 
 def _validate(a, s, z, b) -> None:
+    """Refuse parameters outside the domain (the limits above; NaN is outside every one)."""
     _check(
-        "ak0", a, ~(np.isfinite(a) & (a >= 0) & (a <= AK0_MAX)), f"finite, >= 0 and <= {AK0_MAX:g}"
+        "ak0",
+        a,
+        ~((a == 0) | ((a >= AK0_MIN) & (a <= AK0_MAX))),
+        f"0 or in [{AK0_MIN:g}, {AK0_MAX:g}]",
     )
-    _check("sk0", s, ~(np.isfinite(s) & (s > 0)), "finite and > 0")
+    _check("sk0", s, ~((s >= SK0_MIN) & (s <= SK0_MAX)), f"in [{SK0_MIN:g}, {SK0_MAX:g}]")
     _check(
         "zeta",
         z,
-        ~(np.isfinite(z) & (z > 0) & (z <= ZETA_MAX)),
-        f"in (0, {ZETA_MAX:g}] (a damped mode)",
+        ~((z >= ZETA_MIN) & (z <= ZETA_MAX)),
+        f"in [{ZETA_MIN:g}, {ZETA_MAX:g}] (a damped mode)",
     )
-    _check("beta_max", b, np.isnan(b) | ~(b > 0), "> 0 (np.inf or None for untruncated)")
+    _check(
+        "beta_max",
+        b,
+        ~(((b > 0) & (b <= BETA_FINITE_MAX)) | (b == np.inf)),
+        f"in (0, {BETA_FINITE_MAX:g}], or np.inf or None for untruncated",
+    )
 
 
 def _spectrum(name) -> _Spectrum:
@@ -653,15 +707,19 @@ def response_integrals(ak0, sk0, zeta, beta_max=None, *, spectrum: str = "von-ka
     Parameters
     ----------
     ak0 : array_like
-        Attenuation parameter a*k0 of Eq. (17) [-], 0 <= ak0 <= 100. Zero is allowed
-        unless R_6 is untruncated (it then diverges).
+        Attenuation parameter a*k0 of Eq. (17) [-], 0 or 1e-30 <= ak0 <= 100
+        (:data:`AK0_MIN`, :data:`AK0_MAX`). Zero is allowed unless R_6 is untruncated (it
+        then diverges).
     sk0 : array_like
-        Scale parameter s*k0 = L*omega0/U [-], > 0.
+        Scale parameter s*k0 = L*omega0/U [-], 1e-6 <= sk0 <= 1e6 (:data:`SK0_MIN`,
+        :data:`SK0_MAX`).
     zeta : array_like
-        Damping ratio of the mode [-], 0 < zeta <= 10 (under-, critically or overdamped).
+        Damping ratio of the mode [-], 1e-6 <= zeta <= 10 (under-, critically or
+        overdamped; :data:`ZETA_MIN`).
     beta_max : array_like or None, optional
-        Upper limit of R_6 in beta = omega/omega0 [-], > 0. ``None`` or ``np.inf``:
-        untruncated (requires ak0 > 0). May be an array broadcasting with the others.
+        Upper limit of R_6 in beta = omega/omega0 [-], 0 < beta_max <= 1e100
+        (:data:`BETA_FINITE_MAX`). ``None`` or ``np.inf``: untruncated (requires
+        ak0 > 0). May be an array broadcasting with the others.
     spectrum : {"von-karman", "dryden"}, optional
         Gust spectrum: von Karman, Eq. (4) (default), or Dryden
         (:func:`gustreport.core.spectra.dryden_psd`). Dryden: closed form
@@ -747,8 +805,8 @@ def cumulative_response_integrals(ak0, sk0, zeta, beta, *, spectrum: str = "von-
     ak0, sk0, zeta : float
         Scalar parameters as in :func:`response_integrals` [-].
     beta : array_like
-        1-D increasing array of upper limits beta = omega/omega0 [-], >= 0 (np.inf allowed
-        when ak0 > 0).
+        1-D increasing array of upper limits beta = omega/omega0 [-], 0 <= beta <= 1e100
+        (:data:`BETA_FINITE_MAX`; np.inf allowed when ak0 > 0).
     spectrum : {"von-karman", "dryden"}, optional
         As in :func:`response_integrals`.
 
@@ -775,7 +833,12 @@ def cumulative_response_integrals(ak0, sk0, zeta, beta, *, spectrum: str = "von-
     if bet.ndim != 1:
         raise ValueError(f"beta must be a 1-D array; got shape {bet.shape}")
     _validate(a, s, z, np.ones(1))
-    _check("beta", bet, np.isnan(bet) | (bet < 0), ">= 0 (np.inf allowed)")
+    _check(
+        "beta",
+        bet,
+        ~(((bet >= 0) & (bet <= BETA_FINITE_MAX)) | (bet == np.inf)),
+        f"in [0, {BETA_FINITE_MAX:g}] (np.inf allowed)",
+    )
     if bet.size > 1 and np.any(np.diff(bet) < 0):
         raise ValueError("beta must be increasing")
     if a == 0 and np.any(np.isinf(bet)):

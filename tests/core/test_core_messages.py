@@ -12,6 +12,7 @@ import re
 import numpy as np
 import pytest
 
+from gustreport.core import integrals
 from gustreport.core.constants import FT
 from gustreport.core.design import (
     FlightProfile,
@@ -133,17 +134,21 @@ def test_design_values_name_the_negative_input():
 
 
 def test_response_integrals_name_the_parameter_its_domain_and_the_value():
-    """Each parameter's domain as documented: 0 <= a k0 <= 100, s k0 > 0, 0 < zeta <= 10,
-    beta_max > 0; R_6 untruncated with a k0 = 0 diverges."""
-    ak0 = "ak0 must be finite, >= 0 and <= 100; got ak0="
+    """Each parameter's domain as documented: a k0 = 0 or 1e-30 <= a k0 <= 100,
+    1e-6 <= s k0 <= 1e6, 1e-6 <= zeta <= 10, 0 < beta_max <= 1e100 or infinite; R_6
+    untruncated with a k0 = 0 diverges. Each limit's own tests (just inside and just
+    outside): tests/core/test_integrals_domain.py."""
+    ak0 = "ak0 must be 0 or in [1e-30, 100]; got ak0="
     assert refused(response_integrals, -1.0, 1.0, 0.3) == ak0 + "-1.0"
     assert refused(response_integrals, [0.1, 101.0], 1.0, 0.3) == ak0 + "101.0"
-    assert refused(response_integrals, 0.1, 0.0, 0.3) == "sk0 must be finite and > 0; got sk0=0.0"
-    zeta = "zeta must be in (0, 10] (a damped mode); got zeta="
+    assert refused(response_integrals, 0.1, 0.0, 0.3) == (
+        "sk0 must be in [1e-06, 1e+06]; got sk0=0.0"
+    )
+    zeta = "zeta must be in [1e-06, 10] (a damped mode); got zeta="
     assert refused(response_integrals, 0.1, 1.0, 0.0) == zeta + "0.0"
     assert refused(response_integrals, 0.1, 1.0, 11.0) == zeta + "11.0"
     assert refused(response_integrals, 0.1, 1.0, 0.3, -1.0) == (
-        "beta_max must be > 0 (np.inf or None for untruncated); got beta_max=-1.0"
+        "beta_max must be in (0, 1e+100], or np.inf or None for untruncated; got beta_max=-1.0"
     )
     assert refused(response_integrals, 0.0, 1.0, 0.3) == (
         "R6 diverges with ak0=0 and no beta_max (the integrand grows like beta^(1/3) with "
@@ -156,7 +161,8 @@ def test_response_integrals_name_the_parameter_its_domain_and_the_value():
 
 
 def test_cumulative_response_integrals_name_what_is_wrong_with_beta():
-    """Scalar a k0, s k0, zeta; beta a 1-D increasing array >= 0, infinite only if a k0 > 0."""
+    """Scalar a k0, s k0, zeta; beta a 1-D increasing array in [0, 1e100], or infinite if
+    a k0 > 0."""
     cumulative = cumulative_response_integrals
     assert refused(cumulative, [0.1], 1.0, 0.3, [1.0]) == (
         "ak0, sk0 and zeta must be scalars for cumulative_response_integrals"
@@ -165,10 +171,10 @@ def test_cumulative_response_integrals_name_what_is_wrong_with_beta():
         "beta must be a 1-D array; got shape (1, 1)"
     )
     assert refused(cumulative, -1.0, 1.0, 0.3, [1.0]) == (
-        "ak0 must be finite, >= 0 and <= 100; got ak0=-1.0"
+        "ak0 must be 0 or in [1e-30, 100]; got ak0=-1.0"
     )
     assert refused(cumulative, 0.1, 1.0, 0.3, [1.0, -1.0]) == (
-        "beta must be >= 0 (np.inf allowed); got beta=-1.0"
+        "beta must be in [0, 1e+100] (np.inf allowed); got beta=-1.0"
     )
     assert refused(cumulative, 0.1, 1.0, 0.3, [2.0, 1.0]) == "beta must be increasing"
     assert refused(cumulative, 0.0, 1.0, 0.3, [1.0, np.inf]) == (
@@ -332,12 +338,20 @@ def test_the_gust_spectrum_names_the_valid_ones():
     )
 
 
-def test_a_non_finite_integral_is_refused_not_returned():
-    """At the far corners of the domain (a k0 = 1e-300 with s k0 = 1e300, s k0 = 1e308 to
-    beta = 1e300) the quadrature overflows: the integrals refuse to return inf or NaN."""
-    with np.errstate(all="ignore"), pytest.raises(FloatingPointError) as raised:
-        response_integrals(1e-300, 1e300, 10.0)
+def test_a_non_finite_integral_is_refused_not_returned(monkeypatch):
+    """Every input of the domain gives finite integrals (the far corners that overflowed,
+    a k0 = 1e-300 with s k0 = 1e300, s k0 = 1e308, are refused by the domain now:
+    tests/core/test_integrals_domain.py). Should a quadrature overflow all the same, the
+    integrals refuse to return inf or NaN: here the quadrature is made to return inf."""
+
+    def overflowing(a, *args):
+        return np.full((a.size, 4), np.inf)
+
+    monkeypatch.setattr(integrals, "_quadrature", overflowing)
+    monkeypatch.setattr(integrals, "_between", overflowing)
+    with pytest.raises(FloatingPointError) as raised:
+        response_integrals(0.1, 1.0, 0.3)
     assert str(raised.value) == "non-finite response integral (please report this input)"
-    with np.errstate(all="ignore"), pytest.raises(FloatingPointError) as raised:
-        cumulative_response_integrals(0.1, 1e308, 0.3, [1e300, np.inf])
+    with pytest.raises(FloatingPointError) as raised:
+        cumulative_response_integrals(0.1, 1.0, 0.3, [1.0, np.inf])
     assert str(raised.value) == "non-finite cumulative response integral"
