@@ -1250,12 +1250,14 @@ def _require_decay(model: _PlaneModel) -> None:
 def _decay_rates(system: StateSpace) -> tuple[FloatArray, ComplexArray]:
     """Slowest decay rate [1/s] of the poles the gust excites and the output sees, for a
     stack of two-state systems; and that pole (rate ≤ 0: not damped; inf: no pole left,
-    a pure gain whose response is the filtered gust itself).
+    a pure gain whose response is the filtered gust itself; NaN: A, B, C or D not
+    finite).
 
     Poles: the eigenvalues of A. Zeros: the roots of the numerator of
     G(s) = C(sI − A)⁻¹B + D, D s² + (CB − D tr A) s + (D det A + k0) with
     k0 = c1(a12 b2 − a22 b1) + c2(a21 b1 − a11 b2) (the numerator scipy.signal.ss2tf
-    forms, leading coefficients below 1e-14 dropped as scipy.signal.normalize does).
+    forms, leading coefficients below 1e-14 dropped as scipy.signal.normalize does; a
+    quadratic whose companion overflows has the linear root as its one finite zero).
     A pole within 1e-6 (relative) of a zero is cancelled, one pole per zero: with the
     pitch locked (M terms zero) the pitch-rate pole at 0 is neither excited nor seen.
     """

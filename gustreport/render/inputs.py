@@ -52,6 +52,16 @@ def given_number(text: str) -> str:
     return _MINUS.sub("−", _E_NUMBER.sub(power, text))
 
 
+def exact_number(value: float) -> str:
+    """An input used as it is (a rate, a probability) with its shortest exact digits, in
+    the notation of :func:`given_number`, as the inputs table shows it.
+
+    >>> exact_number(2e-05), exact_number(0.25), exact_number(1.0)
+    ('2 × 10⁻⁵', '0.25', '1.0')
+    """
+    return given_number(repr(float(value)))
+
+
 def used_number(given: str, used: str) -> str:
     """The value used, with the digits of the value given when it is the same number
     (``'1.0'`` given, 1 used: ``'1.0'``); a converted value as formatted (``used``).

@@ -49,7 +49,7 @@ from gustreport.render.document import (
     report_datetime,
 )
 from gustreport.render.figures import figure_texts
-from gustreport.render.inputs import input_row
+from gustreport.render.inputs import exact_number, input_row
 from gustreport.render.paper import paper_sample, references
 from gustreport.render.pdf import (
     YAML_MIME,
@@ -316,7 +316,7 @@ def _mission(results: Results, units: Presentation) -> dict | None:
     ]
     return {
         "segments": segments,
-        "rate_per_hour": fmt(m.rate_per_hour, 3),
+        "rate_per_hour": exact_number(m.rate_per_hour),
         "delta_n": fmt(m.delta_n),
         "n_limit_pos": fmt(m.n_limit_pos),
         "n_limit_neg": fmt(m.n_limit_neg),

@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 from gustreport.analysis.results import Results
 from gustreport.case import Case
 from gustreport.charts.units import Presentation, fmt
+from gustreport.render.inputs import exact_number
 
 # --------------------------------------------------------------------------------------
 # Paragraphs of the regulation bases
@@ -168,7 +169,7 @@ def mission_criterion(case: Case, results: Results) -> Criterion | None:
     return Criterion(
         key="mission",
         title="mission analysis",
-        method=f"exceeded {fmt(m.rate_per_hour, 3)} times per hour",
+        method=f"exceeded {exact_number(m.rate_per_hour)} times per hour",
         paragraph=paragraph(results.design.basis, "mission"),
         section="mission",
         values=_design_values(m),

@@ -76,6 +76,15 @@ def test_a_power_of_ten_is_typeset_as_given():
     assert "2e-05" not in _text(_html("utility-single-us"))
 
 
+def test_the_mission_rate_reads_as_in_the_inputs():
+    """The mission section and the compliance matrix state the rate with the digits of
+    the inputs table (2 × 10⁻⁵, the case's 2.0e-5), not a rounding of it (2.00 × 10⁻⁵)."""
+    text = _text(_html("utility-single-us"))
+    assert "2 × 10⁻⁵ exceedances per hour" in text
+    assert "exceeded 2 × 10⁻⁵ times per hour" in text
+    assert "2.00 × 10⁻⁵" not in text
+
+
 def test_one_precision_per_quantity():
     text = _text(_html("utility-single-us"))
     # W/S = 2950 lbf / 174 ft² = 16.954 lbf/ft²: the V-n table and the V_C minimum alike
