@@ -58,3 +58,44 @@ def test_a_condition_whose_record_is_too_long_is_nan_and_the_others_are_solved()
         assert many.critical_H_longitudinal_m[i] == alone.critical_H_longitudinal_m[0]
     alone = tg.tuned_gust_design_values(LON, LAT, **flight)
     assert many.Y_vt_max_N == pytest.approx(np.full(3, alone.Y_vt_max_N[0]), rel=1e-12)
+
+
+def test_record_sizes_beyond_the_table_are_its_largest():
+    """_fft_sizes: the smallest listed size of at least the samples asked for, exactly
+    the largest for the largest (not the one below), and the largest beyond it (a
+    record never solved, refused by the single run; without the clip, an IndexError)."""
+    sizes = tg._FFT_SIZES
+    assert sizes[-1] == 15 << 47 and sizes[-2] == 14 << 47
+    assert tg._fft_sizes([sizes[-2], sizes[-2] + 1, sizes[-1]]).tolist() == [
+        sizes[-2], sizes[-1], sizes[-1]
+    ]  # fmt: skip
+    assert tg._fft_sizes([sizes[-1] + 1, 1e300]).tolist() == [sizes[-1]] * 2
+
+
+@pytest.mark.parametrize("method", ["fft", "time"])
+def test_a_record_of_exactly_the_largest_size_is_solved(monkeypatch, method):
+    """_MAX_RECORD_SAMPLES is the longest record solved, inclusive: made equal to the
+    record this condition needs, the single run gives the same peaks; one sample less,
+    it is refused. (The limit itself, 2^24, is too large to solve in a test.)"""
+    base = tg.longitudinal_gust_response(LON, 120.0, 1.0, 1.6, 0.8, H, U_DS, method=method)
+    n = round(base.record_s / base.time_step_s)
+    monkeypatch.setattr(tg, "_MAX_RECORD_SAMPLES", n)
+    same = tg.longitudinal_gust_response(LON, 120.0, 1.0, 1.6, 0.8, H, U_DS, method=method)
+    assert np.array_equal(same.peak_abs, base.peak_abs)
+    monkeypatch.setattr(tg, "_MAX_RECORD_SAMPLES", n - 1)
+    with pytest.raises(ValueError, match=f"would need more than {n - 1} samples"):
+        tg.longitudinal_gust_response(LON, 120.0, 1.0, 1.6, 0.8, H, U_DS, method=method)
+
+
+def test_many_conditions_solve_a_record_of_exactly_the_largest_size(monkeypatch):
+    """As above for the engine of many conditions (_peaks): with the limit equal to the
+    record of the grid, every peak is computed; one sample less, none is (NaN)."""
+    model = tg._longitudinal_model(LON, 120.0, 1.0, 1.6, 0.8)
+    settings = tg._Settings()
+    _, n, _ = tg._records(H[None, :], model, settings)
+    monkeypatch.setattr(tg, "_MAX_RECORD_SAMPLES", int(n[0]))
+    peaks, _ = tg._peaks(model, H[None, :], U_DS[None, :], settings)
+    assert np.all(np.isfinite(peaks.peak_abs))
+    monkeypatch.setattr(tg, "_MAX_RECORD_SAMPLES", int(n[0]) - 1)
+    peaks, _ = tg._peaks(model, H[None, :], U_DS[None, :], settings)
+    assert np.all(np.isnan(peaks.peak_abs))
