@@ -27,14 +27,19 @@ def test_time_integration_in_batches_of_one_row_solves_every_row(monkeypatch):
     """_solve_time integrates 4·_BATCH_VALUES/n rows at a time. With _BATCH_VALUES made
     small every gradient is a batch of its own (1 row), the path a record of millions of
     samples takes: each of the five rows must still be solved, and agree with the FFT
-    solve (computed first, unbatched) as the whole grid does (1e-4 of the peak)."""
-    fft = tg.longitudinal_gust_response(LON, 120.0, 1.0, 1.6, 0.8, H, U_DS)
+    solve (unbatched) as the whole grid does (1e-4 of the peak). The gusts are 3 U_DS
+    here and 2 U_DS in the FFT solve, its peaks scaled by 3/2 (the response is linear in
+    U_ds): a row left unset, which holds whatever a freed buffer held (a solve of this
+    test or of another with these gusts), cannot hold these values."""
+    fft = tg.longitudinal_gust_response(LON, 120.0, 1.0, 1.6, 0.8, H, 2 * U_DS)
     monkeypatch.setattr(tg, "_BATCH_VALUES", 10)
-    time = tg.longitudinal_gust_response(LON, 120.0, 1.0, 1.6, 0.8, H, U_DS, method="time")
+    time = tg.longitudinal_gust_response(
+        LON, 120.0, 1.0, 1.6, 0.8, H, 3 * U_DS, method="time"
+    )  # fmt: skip
     assert 4 * tg._BATCH_VALUES // round(time.record_s / time.time_step_s) == 0  # 1 row
     for key in ("peak_max", "peak_min"):
-        got, expected = getattr(time, key), getattr(fft, key)
-        assert np.all(np.abs(got - expected) < 1e-4 * fft.peak_abs), key
+        got, expected = getattr(time, key), 1.5 * getattr(fft, key)
+        assert np.all(np.abs(got - expected) < 1.5e-4 * fft.peak_abs), key
 
 
 def test_a_condition_whose_record_is_too_long_is_nan_and_the_others_are_solved():
