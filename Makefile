@@ -31,9 +31,9 @@ lint: $(VENV)/.installed-test
 	$(VENV)/bin/ruff format --check .
 
 # Mutation testing (docs/testing.md): mutmut over gustreport/core, then every number of
-# the regulation tables, at low priority; not part of CI. The last runs took 33 to 46 min
-# on a 2-core machine shared with other work (docs/testing.md, "Last run"); mutmut
-# keeps its results, so an interrupted run resumes where it stopped.
+# the regulation tables, at low priority; not part of CI. The last runs took 27 to 30 min
+# on a quiet 2-core machine, up to 46 min beside other work (docs/testing.md, "Last
+# run"); mutmut keeps its results, so an interrupted run resumes where it stopped.
 $(VENV)/.installed-mutation: $(VENV)/.installed-test
 	$(PY) -m pip install --quiet -e '.[test,mutation]'
 	touch $@
