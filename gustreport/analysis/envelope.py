@@ -52,15 +52,7 @@ from gustreport.analysis.notices import CHART_BOX, regulation_notes
 from gustreport.case import Aircraft, Case, Derivatives, Flight, isa_density
 from gustreport.core import design, discrete, model, responses
 from gustreport.core.constants import FT, RHO0, ZETA_MAX
-from gustreport.core.integrals import (
-    AK0_MAX,
-    AK0_MIN,
-    SK0_MAX,
-    SK0_MIN,
-    ZETA_MIN,
-    IntegralDomainError,
-    response_integrals,
-)
+from gustreport.core.integrals import IntegralDomainError, outside_domain, response_integrals
 from gustreport.errors import CaseError
 from gustreport.version import __version__
 
@@ -624,14 +616,8 @@ class _Chain:
             v[f"R{2 * j}_n"] = np.full(self.n, np.nan)
             v[f"R{2 * j}_y"] = np.full(self.n, np.nan)
         flagged = np.zeros(self.n, dtype=bool)
-        for p in ("n", "y"):  # the domain of response_integrals (NaN is outside it; the
-            # planes flagged zeta > ZETA_MAX)
-            a, s, z = v[f"ak0_{p}"], v[f"sk0_{p}"], v[f"zeta_{p}"]
-            flagged |= (
-                ~((a == 0) | ((a >= AK0_MIN) & (a <= AK0_MAX)))
-                | ~((s >= SK0_MIN) & (s <= SK0_MAX))
-                | ~(z >= ZETA_MIN)
-            )
+        for p in ("n", "y"):  # the domain of response_integrals (NaN is outside it)
+            flagged |= outside_domain(v[f"ak0_{p}"], v[f"sk0_{p}"], v[f"zeta_{p}"])
         self.settle(flagged, self._integrals_at)
         rows = np.flatnonzero(self.ok & ~flagged)
         if not rows.size:

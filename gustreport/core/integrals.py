@@ -168,6 +168,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy import special
 
 from gustreport.core.constants import SPECTRA, VON_KARMAN_A, ZETA_MAX
@@ -618,21 +619,29 @@ def _check(name: str, arr: np.ndarray, bad: np.ndarray, what: str) -> None:
         raise IntegralDomainError(f"{name} must be {what}; got {name}={val!r}")
 
 
+def _outside(a, s, z) -> list[tuple[str, np.ndarray, np.ndarray, str]]:
+    """(name, values, where outside its range, the range) of ak0, sk0 and zeta (the limits
+    above; NaN is outside every one)."""
+    return [
+        ("ak0", a, ~((a == 0) | ((a >= AK0_MIN) & (a <= AK0_MAX))),
+         f"0 or in [{AK0_MIN:g}, {AK0_MAX:g}]"),
+        ("sk0", s, ~((s >= SK0_MIN) & (s <= SK0_MAX)), f"in [{SK0_MIN:g}, {SK0_MAX:g}]"),
+        ("zeta", z, ~((z >= ZETA_MIN) & (z <= ZETA_MAX)),
+         f"in [{ZETA_MIN:g}, {ZETA_MAX:g}] (a damped mode)"),
+    ]  # fmt: skip
+
+
+def outside_domain(ak0: ArrayLike, sk0: ArrayLike, zeta: ArrayLike) -> NDArray[np.bool_]:
+    """Where (ak0, sk0, zeta), broadcast together, lie outside the domain of
+    :func:`response_integrals` (which would refuse them)."""
+    a, s, z = (np.asarray(x, dtype=float) for x in (ak0, sk0, zeta))
+    return np.logical_or.reduce([bad for _, _, bad, _ in _outside(a, s, z)])
+
+
 def _validate(a, s, z, b) -> None:
-    """Refuse parameters outside the domain (the limits above; NaN is outside every one)."""
-    _check(
-        "ak0",
-        a,
-        ~((a == 0) | ((a >= AK0_MIN) & (a <= AK0_MAX))),
-        f"0 or in [{AK0_MIN:g}, {AK0_MAX:g}]",
-    )
-    _check("sk0", s, ~((s >= SK0_MIN) & (s <= SK0_MAX)), f"in [{SK0_MIN:g}, {SK0_MAX:g}]")
-    _check(
-        "zeta",
-        z,
-        ~((z >= ZETA_MIN) & (z <= ZETA_MAX)),
-        f"in [{ZETA_MIN:g}, {ZETA_MAX:g}] (a damped mode)",
-    )
+    """Refuse parameters outside the domain."""
+    for name, values, bad, what in _outside(a, s, z):
+        _check(name, values, bad, what)
     _check(
         "beta_max",
         b,

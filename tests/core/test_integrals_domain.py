@@ -23,6 +23,7 @@ from gustreport.core import integrals
 from gustreport.core.integrals import (
     IntegralDomainError,
     cumulative_response_integrals,
+    outside_domain,
     response_integrals,
 )
 
@@ -183,6 +184,28 @@ def test_just_beyond_each_limit_is_refused(spectrum):
     assert cumulative(0.1, above(1e6), 0.3, [1.0]) == SK0 + "1000000.0000000001"
     assert cumulative(0.1, 1.0, below(1e-6), [1.0]) == ZETA + "9.999999999999997e-07"
     assert cumulative(0.0, 1.0, 0.3, [1.0, above(1e100)]) == BETA + "1.0000000000000002e+100"
+
+
+def test_outside_domain_marks_what_response_integrals_refuses():
+    """The mask the envelope flags its conditions with: at each limit and one step
+    beyond it, NaN, and a k0 = 0, it is True exactly where response_integrals refuses
+    the point (by hand: the limits of the module docstring)."""
+    below, above = (lambda x: np.nextafter(x, 0)), (lambda x: np.nextafter(x, np.inf))
+    points = [  # (ak0, sk0, zeta, outside)
+        (0.0, 1.0, 0.3, False), (1e-30, 1e-6, 1e-6, False), (100.0, 1e6, 10.0, False),
+        (below(1e-30), 1.0, 0.3, True), (above(100.0), 1.0, 0.3, True),
+        (0.1, below(1e-6), 0.3, True), (0.1, above(1e6), 0.3, True),
+        (0.1, 1.0, below(1e-6), True), (0.1, 1.0, above(10.0), True),
+        (np.nan, 1.0, 0.3, True), (0.1, np.nan, 0.3, True), (0.1, 1.0, np.nan, True),
+    ]  # fmt: skip
+    a, s_, z, outside = (np.array(column) for column in zip(*points, strict=True))
+    assert outside_domain(a, s_, z).tolist() == outside.tolist()
+    for ak0, sk0, zeta, out in points:
+        if out:
+            with pytest.raises(IntegralDomainError):
+                response_integrals(ak0, sk0, zeta, 10.0)
+        else:
+            assert np.all(np.isfinite(response_integrals(ak0, sk0, zeta, 10.0)))
 
 
 def test_the_inputs_that_overflowed_are_refused():
