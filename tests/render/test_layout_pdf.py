@@ -88,14 +88,16 @@ def _lines(words: list[tuple]) -> list[float]:
     return tops
 
 
+def _words_where(pages: list[list[tuple]], keep) -> list[tuple[int, str]]:
+    """(page number, text) of every word of the pages for which ``keep(word)`` holds."""
+    return [(number, w[4]) for number, words in enumerate(pages, 1) for w in words if keep(w)]
+
+
 @pytest.mark.parametrize("name", CASES)
 def test_no_text_leaves_the_text_block(pages, name: str) -> None:
-    outside = [
-        (number, w[4])
-        for number, words in enumerate(pages[name], 1)
-        for w in words
-        if w[2] > PAGE_WIDTH - SIDE + TOLERANCE or w[0] < SIDE - TOLERANCE
-    ]
+    outside = _words_where(
+        pages[name], lambda w: w[2] > PAGE_WIDTH - SIDE + TOLERANCE or w[0] < SIDE - TOLERANCE
+    )
     assert outside == []
 
 
@@ -136,12 +138,7 @@ def test_no_continuation_page_nearly_empty(pages, name: str) -> None:
 @pytest.mark.parametrize("name", CASES)
 def test_units_are_never_split(pages, name: str) -> None:
     """A bracketed unit is kept whole: "[ft/s]", never "[ft/" and "s]" on two lines."""
-    split = [
-        (number, w[4])
-        for number, words in enumerate(pages[name], 1)
-        for w in words
-        if w[4].startswith("[") and w[4].endswith("/")
-    ]
+    split = _words_where(pages[name], lambda w: w[4].startswith("[") and w[4].endswith("/"))
     assert split == []
 
 
